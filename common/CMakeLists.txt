@@ -1,0 +1,4 @@
+target_sources(tracepick PRIVATE
+  nice_type_name.cc
+  random_generator.cc
+  value.cc)

@@ -1,0 +1,3 @@
+add_subdirectory(framework)
+add_subdirectory(analysis)
+add_subdirectory(primitives)

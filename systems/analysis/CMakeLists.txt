@@ -1,0 +1,3 @@
+target_sources(tracepick PRIVATE
+  monte_carlo.cc
+  simulator.cc)

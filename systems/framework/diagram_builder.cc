@@ -266,10 +266,18 @@ void DiagramBuilder::ThrowIfAlgebraicLoop(std::vector<std::pair<int, int>>* diag
         auto first = std::find_if(stack.begin(), stack.end(), [&](const Node& n) {
           return !(n < next) && !(next < n);
         });
+        // Print the cycle starting at an input port: "input -> output it feeds through -> ..."
+        std::vector<Node> cycle(first, stack.end());
+        // (the input of the earliest-added system, so the text does not depend on search order).
+        auto start = cycle.end();
+        for (auto it = cycle.begin(); it != cycle.end(); ++it) {
+          if (it->input && (start == cycle.end() || *it < *start)) start = it;
+        }
+        std::rotate(cycle.begin(), start, cycle.end());
         std::string message = "DiagramBuilder::Build: algebraic loop in diagram '" + name_ +
                               "' (each output below depends directly on the input before it):";
-        for (auto it = first; it != stack.end(); ++it) message += "\n  " + describe(*it) + " ->";
-        message += "\n  " + describe(next);
+        for (const Node& n : cycle) message += "\n  " + describe(n) + " ->";
+        message += "\n  " + describe(cycle.front());
         message += "\nBreak the loop with a system whose output depends only on its state (e.g. a ZeroOrderHold), "
                    "or declare narrower prerequisites on the output if it does not really read that input.";
         throw std::logic_error(message);

@@ -19,6 +19,9 @@ struct Identity {
 };
 template <typename T>
 using NonDeduced = typename Identity<T>::type;
+/// Typed Declare* overloads are for plain value types; AbstractValue goes to the untyped ones.
+template <typename T>
+using IfNotAbstract = std::enable_if_t<!std::is_base_of_v<AbstractValue, T>, int>;
 }  // namespace internal
 
 /// Base class of every block. A subclass declares, in its constructor only, its
@@ -73,7 +76,7 @@ class LeafSystem : public System {
   const InputPort& DeclareVectorInputPort(std::string name, int size, InputPortOptions options = {});
   const InputPort& DeclareAbstractInputPort(std::string name, const AbstractValue& model,
                                             InputPortOptions options = {});
-  template <typename T>
+  template <typename T, internal::IfNotAbstract<T> = 0>
   const InputPort& DeclareAbstractInputPort(std::string name, const T& model = T{}, InputPortOptions options = {}) {
     return DeclareAbstractInputPort(std::move(name), Value<T>(model), options);
   }
@@ -97,7 +100,7 @@ class LeafSystem : public System {
   const OutputPort& DeclareAbstractOutputPort(std::string name, const AbstractValue& model,
                                               CacheEntry::CalcCallback calc,
                                               std::vector<DependencyTicket> prerequisites = {all_sources_ticket()});
-  template <typename T>
+  template <typename T, internal::IfNotAbstract<T> = 0>
   const OutputPort& DeclareAbstractOutputPort(std::string name, const T& model,
                                               internal::NonDeduced<std::function<void(const Context&, T*)>> calc,
                                               std::vector<DependencyTicket> prerequisites = {all_sources_ticket()}) {
@@ -131,13 +134,13 @@ class LeafSystem : public System {
   int DeclareDiscreteState(const Eigen::VectorXd& initial_value);
   int DeclareDiscreteState(int size) { return DeclareDiscreteState(Eigen::VectorXd::Zero(size)); }
   int DeclareAbstractState(const AbstractValue& initial_value);
-  template <typename T>
+  template <typename T, internal::IfNotAbstract<T> = 0>
   int DeclareAbstractState(const T& initial_value) {
     return DeclareAbstractState(Value<T>(initial_value));
   }
   int DeclareNumericParameter(const Eigen::VectorXd& default_value);
   int DeclareAbstractParameter(const AbstractValue& default_value);
-  template <typename T>
+  template <typename T, internal::IfNotAbstract<T> = 0>
   int DeclareAbstractParameter(const T& default_value) {
     return DeclareAbstractParameter(Value<T>(default_value));
   }
@@ -145,7 +148,7 @@ class LeafSystem : public System {
   /// A cached intermediate result. Prerequisites may name only earlier cache entries.
   int DeclareCacheEntry(std::string description, const AbstractValue& model, CacheEntry::CalcCallback calc,
                         std::vector<DependencyTicket> prerequisites = {all_sources_ticket()});
-  template <typename T>
+  template <typename T, internal::IfNotAbstract<T> = 0>
   int DeclareCacheEntry(std::string description, const T& model,
                         internal::NonDeduced<std::function<void(const Context&, T*)>> calc,
                         std::vector<DependencyTicket> prerequisites = {all_sources_ticket()}) {

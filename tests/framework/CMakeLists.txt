@@ -1,1 +1,7 @@
-
+tracepick_add_test(value_test value_test.cc)
+tracepick_add_test(leaf_system_test leaf_system_test.cc)
+tracepick_add_test(input_port_test input_port_test.cc)
+tracepick_add_test(context_test context_test.cc)
+tracepick_add_test(diagram_builder_test diagram_builder_test.cc)
+tracepick_add_test(diagram_test diagram_test.cc)
+tracepick_add_test(graphviz_test graphviz_test.cc)

@@ -1,1 +1,3 @@
-
+tracepick_add_test(simulator_test simulator_test.cc)
+tracepick_add_test(simulator_allocation_test simulator_allocation_test.cc)
+tracepick_add_test(monte_carlo_test monte_carlo_test.cc)

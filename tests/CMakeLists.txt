@@ -1,11 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tracepick_add_test(<name> <sources...>): one gtest executable, its tests registered with ctest.
+# tracepick_add_test(<name> <sources...>): one gtest executable; its tests are registered with
+# ctest as <folder>.<Suite>.<Test> (e.g. primitives.GainTest.ScalarGain), so `ctest -R primitives`
+# runs one layer.
 function(tracepick_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE tracepick tracepick_testing GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  get_filename_component(layer "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(framework)

@@ -16,11 +16,7 @@ CacheEntry::CacheEntry(const System& owner, int index, std::string description, 
       prerequisites_(std::move(prerequisites)) {}
 
 const AbstractValue& CacheEntry::Recompute(const Context& context, CacheEntryValue* entry) const {
-  if (entry->in_progress) {
-    throw std::logic_error("CacheEntry '" + description_ + "' of system '" + owner_->GetPathName() +
-                           "' was evaluated while it was being calculated: its calc function depends on its own "
-                           "result (an undeclared algebraic loop)");
-  }
+  if (entry->in_progress) ThrowRecursion();
   entry->in_progress = true;
   try {
     calc_(context, entry->value.get());
@@ -31,6 +27,12 @@ const AbstractValue& CacheEntry::Recompute(const Context& context, CacheEntryVal
   entry->in_progress = false;
   entry->tracker.set_fresh();
   return *entry->value;
+}
+
+void CacheEntry::ThrowRecursion() const {
+  throw std::logic_error("CacheEntry '" + description_ + "' of system '" + owner_->GetPathName() +
+                         "' was evaluated while it was being calculated: its calc function depends on its own "
+                         "result (an undeclared algebraic loop)");
 }
 
 }  // namespace tracepick::systems

@@ -38,6 +38,7 @@ class CacheEntry {
 
  private:
   const AbstractValue& Recompute(const Context& context, CacheEntryValue* entry) const;
+  [[noreturn]] void ThrowRecursion() const;
 
   const System* owner_;
   int index_;

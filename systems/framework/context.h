@@ -29,12 +29,16 @@ struct InputSlot {
   /// Set when the port is exported from an enclosing diagram: the outermost slot that holds the
   /// value (that slot is itself connected, or fixed, or left empty).
   const InputSlot* forward{nullptr};
-  /// Notified when the value this port sees may have changed.
+  /// Notified when a value is fixed here. Cache entries that read a port subscribe to its
+  /// source(): this tracker for a free slot, the upstream cache entry for a connected one.
   DependencyTracker tracker;
   /// The port this slot belongs to (for error messages).
   const InputPort* port{nullptr};
 
   bool is_wired() const { return upstream_port != nullptr || forward != nullptr; }
+
+  /// The slot that holds this port's value: itself, or the outermost exporting slot.
+  const InputSlot& source() const { return forward != nullptr ? *forward : *this; }
 };
 
 /// All the values of one System: time, state, parameters, fixed inputs and cached outputs.

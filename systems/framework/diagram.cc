@@ -125,15 +125,11 @@ void Diagram::WireContext(Context* context) const {
                           .mutable_input_slot(connection.destination.port);
     slot.upstream_port = leaf_port;
     slot.upstream_context = leaf_context;
-    leaf_context->as_leaf()->cache_value(leaf_port->cache_entry().index()).tracker.Subscribe(&slot.tracker);
   }
   for (int i = 0; i < num_input_ports(); ++i) {
-    InputSlot& own = diagram_context.mutable_input_slot(i);
-    const InputSlot* outermost = own.forward != nullptr ? own.forward : &own;
+    const InputSlot* outermost = &diagram_context.input_slot(i).source();
     for (const PortLocator& target : exported_inputs_[i]) {
-      InputSlot& slot = diagram_context.mutable_subcontext(target.system).mutable_input_slot(target.port);
-      slot.forward = outermost;
-      own.tracker.Subscribe(&slot.tracker);
+      diagram_context.mutable_subcontext(target.system).mutable_input_slot(target.port).forward = outermost;
     }
   }
   // Parents first: a subdiagram's exports read the slots resolved above.

@@ -1,5 +1,6 @@
 #include "tracepick/systems/framework/input_port.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "tracepick/systems/framework/system.h"
@@ -31,9 +32,16 @@ void InputPort::ThrowEvalTypeMismatch(const std::string& requested) const {
 }
 
 InputSlot& InputPort::SlotForFixing(Context* context, const char* api) const {
-  if (context == nullptr) throw std::logic_error(std::string("InputPort::") + api + ": context is null");
+  if (context == nullptr) ThrowNotFixable(nullptr, api);
   ValidateContext(*context);
   InputSlot& slot = context->mutable_input_slot(get_index());
+  if (slot.is_wired()) ThrowNotFixable(&slot, api);
+  return slot;
+}
+
+void InputPort::ThrowNotFixable(const InputSlot* slot_or_null, const char* api) const {
+  if (slot_or_null == nullptr) throw std::logic_error(std::string("InputPort::") + api + ": context is null");
+  const InputSlot& slot = *slot_or_null;
   if (slot.upstream_port != nullptr) {
     throw std::logic_error(std::string("InputPort::") + api + ": " + GetFullDescription() + " is connected to " +
                            slot.upstream_port->GetFullDescription() +
@@ -44,7 +52,12 @@ InputSlot& InputPort::SlotForFixing(Context* context, const char* api) const {
     throw std::logic_error(std::string("InputPort::") + api + ": " + GetFullDescription() +
                            " is exported from its diagram; fix the diagram's input instead.");
   }
-  return slot;
+  throw std::logic_error(std::string("InputPort::") + api + ": " + GetFullDescription() + " cannot be fixed");
+}
+
+void InputPort::ThrowWrongVectorSize(Eigen::Index size) const {
+  throw std::logic_error("InputPort::FixValue: " + GetFullDescription() + " cannot take a vector of size " +
+                         std::to_string(size));
 }
 
 void InputPort::FixAbstractValue(Context* context, const AbstractValue& value) const {
@@ -55,10 +68,7 @@ void InputPort::FixAbstractValue(Context* context, const AbstractValue& value) c
   }
   if (is_vector()) {
     const auto& vector = value.get_value<Eigen::VectorXd>();
-    if (vector.size() != size()) {
-      throw std::logic_error("InputPort::FixValue: " + GetFullDescription() + " cannot take a vector of size " +
-                             std::to_string(vector.size()));
-    }
+    if (vector.size() != size()) ThrowWrongVectorSize(vector.size());
   }
   if (slot.fixed_value != nullptr) {
     slot.fixed_value->SetFrom(value);  // same type: reuses storage, no allocation
@@ -70,12 +80,11 @@ void InputPort::FixAbstractValue(Context* context, const AbstractValue& value) c
 
 void InputPort::FixVector(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const {
   InputSlot& slot = SlotForFixing(context, "FixValue");
-  if (value.size() != size()) {
-    throw std::logic_error("InputPort::FixValue: " + GetFullDescription() + " cannot take a vector of size " +
-                           std::to_string(value.size()));
-  }
+  if (value.size() != size()) ThrowWrongVectorSize(value.size());
   if (slot.fixed_value != nullptr) {
-    slot.fixed_value->get_mutable_value<Eigen::VectorXd>() = value;
+    // A vector port's fixed value is always a Value<VectorXd> of the port's size: copy in place.
+    Eigen::VectorXd& target = static_cast<Value<Eigen::VectorXd>&>(*slot.fixed_value).get_mutable_value();
+    std::copy_n(value.data(), value.size(), target.data());
   } else {
     slot.fixed_value = std::make_unique<Value<Eigen::VectorXd>>(Eigen::VectorXd(value));
   }

@@ -48,10 +48,9 @@ class InputPort final : public PortBase {
   /// The value, or nullptr if the port is free and nothing is fixed.
   const AbstractValue* MaybeEvalAbstract(const Context& context) const {
     ValidateContext(context);
-    const InputSlot& slot = context.input_slot(get_index());
-    const InputSlot* source = slot.forward != nullptr ? slot.forward : &slot;
-    if (source->upstream_port != nullptr) return &source->upstream_port->EvalUnchecked(*source->upstream_context);
-    return source->fixed_value.get();
+    const InputSlot& source = context.input_slot(get_index()).source();
+    if (source.upstream_port != nullptr) return &source.upstream_port->EvalUnchecked(*source.upstream_context);
+    return source.fixed_value.get();
   }
 
   bool HasValue(const Context& context) const { return MaybeEvalAbstract(context) != nullptr; }
@@ -88,6 +87,8 @@ class InputPort final : public PortBase {
  private:
   void FixVector(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const;
   InputSlot& SlotForFixing(Context* context, const char* api) const;
+  [[noreturn]] void ThrowNotFixable(const InputSlot* slot_or_null, const char* api) const;
+  [[noreturn]] void ThrowWrongVectorSize(Eigen::Index size) const;
   [[noreturn]] void ThrowNoValue(const Context& context) const;
   [[noreturn]] void ThrowEvalTypeMismatch(const std::string& requested) const;
 

@@ -48,7 +48,9 @@ void LeafContext::CommitUnrestrictedUpdate() {
 }
 
 void LeafContext::InvalidateAllCaches() {
-  for (int i = 0; i < num_cache_entries_; ++i) cache_[i].tracker.set_stale();
+  for (int i = 0; i < num_cache_entries_; ++i) {
+    if (!cache_[i].depends_on_nothing) cache_[i].tracker.set_stale();
+  }
 }
 
 }  // namespace tracepick::systems

@@ -11,6 +11,7 @@ struct CacheEntryValue {
   std::unique_ptr<AbstractValue> value;
   DependencyTracker tracker{true};
   bool in_progress{false};  // set while calculating: catches a calc that needs its own result
+  bool depends_on_nothing{false};  // a constant or per-context storage: never invalidated
 };
 
 /// The context of a LeafSystem: state, parameters, cached values and the scratch state that

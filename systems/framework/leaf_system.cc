@@ -1,6 +1,7 @@
 #include "tracepick/systems/framework/leaf_system.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,14 +12,20 @@ namespace {
 
 using Kind = DependencyTicket::Kind;
 
+std::string Number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.9g", value);
+  return buffer;
+}
+
 void CheckPeriodicTiming(const char* api, const std::string& system, double period, double offset) {
   if (!(period > 0.0) || !std::isfinite(period)) {
     throw std::logic_error(std::string(api) + ": system '" + system + "': the period must be positive and finite, got " +
-                           std::to_string(period));
+                           Number(period));
   }
   if (!(offset >= 0.0) || !std::isfinite(offset)) {
     throw std::logic_error(std::string(api) + ": system '" + system +
-                           "': the offset must be finite and non-negative, got " + std::to_string(offset));
+                           "': the offset must be finite and non-negative, got " + Number(offset));
   }
 }
 
@@ -70,27 +77,44 @@ const InputPort& LeafSystem::DeclareAbstractInputPort(std::string name, const Ab
 
 const OutputPort& LeafSystem::DeclareVectorOutputPort(std::string name, int size, VectorCalc calc,
                                                       std::vector<DependencyTicket> prerequisites) {
+  if (!calc) throw std::logic_error("DeclareVectorOutputPort: system '" + GetPathName() + "': calc is empty");
+  return AddVectorOutputPort(
+      std::move(name), size,
+      [calc = std::move(calc), size, this](const Context& context, AbstractValue* value) {
+        Eigen::VectorXd& y = static_cast<Value<Eigen::VectorXd>*>(value)->get_mutable_value();
+        calc(context, &y);
+        if (y.size() != size) ThrowOutputResized(context, y.size());
+      },
+      std::move(prerequisites));
+}
+
+const OutputPort& LeafSystem::AddVectorOutputPort(std::string name, int size, CacheEntry::CalcCallback calc,
+                                                  std::vector<DependencyTicket> prerequisites) {
   CheckNewPortName("DeclareVectorOutputPort", false, name);
   if (size < 0) {
     throw std::logic_error("DeclareVectorOutputPort: system '" + GetPathName() + "', port '" + name +
                            "': size must be >= 0, got " + std::to_string(size));
   }
-  if (!calc) throw std::logic_error("DeclareVectorOutputPort: system '" + GetPathName() + "': calc is empty");
-  // The calc writes into storage of the declared size; a calc that resizes it is a bug we report.
-  auto checked = [calc = std::move(calc), size, this, name](const Context& context, AbstractValue* value) {
-    auto& vector = value->get_mutable_value<Eigen::VectorXd>();
-    calc(context, &vector);
-    if (vector.size() != size) {
-      throw std::logic_error("output port '" + name + "' of system '" + GetPathName() + "' is declared with size " +
-                             std::to_string(size) + " but its calc produced a vector of size " +
-                             std::to_string(vector.size()));
-    }
-  };
   const int cache_index = AddCacheEntry("DeclareVectorOutputPort", "output port '" + name + "'",
-                                        AbstractValue::Make(Eigen::VectorXd::Zero(size).eval()), std::move(checked),
+                                        AbstractValue::Make(Eigen::VectorXd::Zero(size).eval()), std::move(calc),
                                         std::move(prerequisites));
   return AddOutputPort(std::make_unique<LeafOutputPort>(*this, std::move(name), num_output_ports(),
                                                         PortDataType::kVector, size, *cache_entries_[cache_index]));
+}
+
+void LeafSystem::ThrowOutputResized(const Context& context, Eigen::Index produced) const {
+  // Find which vector output is being computed (the one whose cache entry is in progress).
+  std::string port = "a vector output port";
+  int size = -1;
+  for (int i = 0; i < num_output_ports(); ++i) {
+    const auto& output = static_cast<const LeafOutputPort&>(get_output_port(i));
+    if (context.as_leaf()->cache_value(output.cache_entry().index()).in_progress) {
+      port = "output port '" + output.get_name() + "'";
+      size = output.size();
+    }
+  }
+  throw std::logic_error(port + " of system '" + GetPathName() + "' is declared with size " + std::to_string(size) +
+                         " but its calc produced a vector of size " + std::to_string(produced));
 }
 
 const OutputPort& LeafSystem::DeclareAbstractOutputPort(std::string name, const AbstractValue& model,
@@ -301,23 +325,40 @@ void LeafSystem::SubscribeToPrerequisite(LeafContext* context, const DependencyT
       break;
     case Kind::kParameters: context->parameter_tracker().Subscribe(subscriber); break;
     case Kind::kAllInputPorts:
-      for (int i = 0; i < num_input_ports(); ++i) context->mutable_input_slot(i).tracker.Subscribe(subscriber);
+      for (int i = 0; i < num_input_ports(); ++i) SubscribeToInput(context, i, subscriber);
       break;
     case Kind::kAllSources:
       for (Kind kind : {Kind::kTime, Kind::kAllState, Kind::kParameters, Kind::kAllInputPorts}) {
         SubscribeToPrerequisite(context, DependencyTicket(kind), subscriber);
       }
       break;
-    case Kind::kInputPort: context->mutable_input_slot(ticket.index()).tracker.Subscribe(subscriber); break;
+    case Kind::kInputPort: SubscribeToInput(context, ticket.index(), subscriber); break;
     case Kind::kCacheEntry: context->cache_value(ticket.index()).tracker.Subscribe(subscriber); break;
+  }
+}
+
+// Subscribes straight to whatever produces the input's value — the upstream leaf's cache entry,
+// or the slot where a value can be fixed — so a change reaches dependents in one hop, whatever
+// the diagram nesting. (Diagrams wire their slots before their children, so sources are known.)
+void LeafSystem::SubscribeToInput(LeafContext* context, int index, DependencyTracker* subscriber) const {
+  const InputSlot& source = context->input_slot(index).source();
+  if (source.upstream_port != nullptr) {
+    source.upstream_context->as_leaf()->cache_value(source.upstream_port->cache_entry().index()).tracker.Subscribe(
+        subscriber);
+  } else {
+    const_cast<InputSlot&>(source).tracker.Subscribe(subscriber);
   }
 }
 
 void LeafSystem::WireContext(Context* context) const {
   LeafContext* leaf = context->as_mutable_leaf();
   for (const auto& entry : cache_entries_) {
-    DependencyTracker* tracker = &leaf->cache_value(entry->index()).tracker;
-    for (const DependencyTicket& ticket : entry->prerequisites()) SubscribeToPrerequisite(leaf, ticket, tracker);
+    CacheEntryValue& value = leaf->cache_value(entry->index());
+    value.depends_on_nothing = true;
+    for (const DependencyTicket& ticket : entry->prerequisites()) {
+      if (ticket.kind() != Kind::kNothing) value.depends_on_nothing = false;
+      SubscribeToPrerequisite(leaf, ticket, &value.tracker);
+    }
   }
 }
 

@@ -92,8 +92,14 @@ class LeafSystem : public System {
                                             void (MySystem::*calc)(const Context&, Eigen::VectorXd*) const,
                                             std::vector<DependencyTicket> prerequisites = {all_sources_ticket()}) {
     const MySystem* self = Self<MySystem>();
-    return DeclareVectorOutputPort(
-        std::move(name), size, [self, calc](const Context& c, Eigen::VectorXd* y) { (self->*calc)(c, y); },
+    // One indirection on the hot path: the member is called straight from the cache entry.
+    return AddVectorOutputPort(
+        std::move(name), size,
+        [self, calc, size](const Context& c, AbstractValue* value) {
+          Eigen::VectorXd& y = static_cast<Value<Eigen::VectorXd>*>(value)->get_mutable_value();
+          (self->*calc)(c, &y);
+          if (y.size() != size) self->ThrowOutputResized(c, y.size());
+        },
         std::move(prerequisites));
   }
 
@@ -273,12 +279,16 @@ class LeafSystem : public System {
     };
   }
 
+  const OutputPort& AddVectorOutputPort(std::string name, int size, CacheEntry::CalcCallback calc,
+                                        std::vector<DependencyTicket> prerequisites);
+  [[noreturn]] void ThrowOutputResized(const Context& context, Eigen::Index produced) const;
   int AddCacheEntry(const char* api, std::string description, std::unique_ptr<AbstractValue> model,
                     CacheEntry::CalcCallback calc, std::vector<DependencyTicket> prerequisites);
   void ValidatePrerequisites(const char* api, const std::string& what,
                              const std::vector<DependencyTicket>& prerequisites) const;
   void SubscribeToPrerequisite(LeafContext* context, const DependencyTicket& ticket,
                                DependencyTracker* subscriber) const;
+  void SubscribeToInput(LeafContext* context, int index, DependencyTracker* subscriber) const;
   void CollectInputDependencies(int cache_index, std::vector<bool>* inputs) const;
   EventStatus WithPath(EventStatus status) const;
 

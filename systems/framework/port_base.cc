@@ -1,5 +1,7 @@
 #include "tracepick/systems/framework/port_base.h"
 
+#include <stdexcept>
+
 #include "tracepick/systems/framework/context.h"
 #include "tracepick/systems/framework/system.h"
 
@@ -9,6 +11,7 @@ PortBase::PortBase(const char* kind, const System& system, std::string name, int
                    int size, std::unique_ptr<AbstractValue> model)
     : kind_(kind),
       system_(&system),
+      system_id_(system.id()),
       name_(std::move(name)),
       index_(index),
       data_type_(data_type),
@@ -25,6 +28,9 @@ std::string PortBase::GetFullDescription() const {
          "'";
 }
 
-void PortBase::ValidateContext(const Context& context) const { system_->ValidateContext(context); }
+void PortBase::ThrowContextMismatch(const Context& context) const {
+  system_->ValidateContext(context);  // throws the detailed message
+  throw std::logic_error("context mismatch for " + GetFullDescription());
+}
 
 }  // namespace tracepick::systems

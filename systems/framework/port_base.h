@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tracepick/common/value.h"
+#include "tracepick/systems/framework/context.h"
 
 namespace tracepick::systems {
 
@@ -40,11 +41,16 @@ class PortBase {
            std::unique_ptr<AbstractValue> model);
 
   /// Throws std::logic_error if `context` does not belong to this port's system.
-  void ValidateContext(const class Context& context) const;
+  void ValidateContext(const Context& context) const {
+    if (context.system_id() != system_id_) ThrowContextMismatch(context);
+  }
 
  private:
+  [[noreturn]] void ThrowContextMismatch(const Context& context) const;
+
   const char* kind_;
   const System* system_;
+  std::uint64_t system_id_;
   std::string name_;
   int index_;
   PortDataType data_type_;

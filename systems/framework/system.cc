@@ -75,22 +75,16 @@ const OutputPort& System::AddOutputPort(std::unique_ptr<OutputPort> port) {
   return *output_ports_.back();
 }
 
-const InputPort& System::get_input_port(int index) const {
-  if (index < 0 || index >= num_input_ports()) {
-    throw std::logic_error("System::get_input_port: index " + std::to_string(index) + " is out of range for system '" +
-                           GetPathName() + "', which has " + std::to_string(num_input_ports()) +
-                           " input port(s): " + ListNames(input_ports_));
-  }
-  return *input_ports_[index];
+void System::ThrowBadInputIndex(int index) const {
+  throw std::logic_error("System::get_input_port: index " + std::to_string(index) + " is out of range for system '" +
+                         GetPathName() + "', which has " + std::to_string(num_input_ports()) +
+                         " input port(s): " + ListNames(input_ports_));
 }
 
-const OutputPort& System::get_output_port(int index) const {
-  if (index < 0 || index >= num_output_ports()) {
-    throw std::logic_error("System::get_output_port: index " + std::to_string(index) +
-                           " is out of range for system '" + GetPathName() + "', which has " +
-                           std::to_string(num_output_ports()) + " output port(s): " + ListNames(output_ports_));
-  }
-  return *output_ports_[index];
+void System::ThrowBadOutputIndex(int index) const {
+  throw std::logic_error("System::get_output_port: index " + std::to_string(index) + " is out of range for system '" +
+                         GetPathName() + "', which has " + std::to_string(num_output_ports()) +
+                         " output port(s): " + ListNames(output_ports_));
 }
 
 const InputPort& System::get_input_port() const {

@@ -47,8 +47,14 @@ class System {
   // --- Ports.
   int num_input_ports() const { return static_cast<int>(input_ports_.size()); }
   int num_output_ports() const { return static_cast<int>(output_ports_.size()); }
-  const InputPort& get_input_port(int index) const;
-  const OutputPort& get_output_port(int index) const;
+  const InputPort& get_input_port(int index) const {
+    if (index < 0 || index >= num_input_ports()) ThrowBadInputIndex(index);
+    return *input_ports_[index];
+  }
+  const OutputPort& get_output_port(int index) const {
+    if (index < 0 || index >= num_output_ports()) ThrowBadOutputIndex(index);
+    return *output_ports_[index];
+  }
   /// The only input (output) port; throws if there is not exactly one.
   const InputPort& get_input_port() const;
   const OutputPort& get_output_port() const;
@@ -148,6 +154,8 @@ class System {
   friend class DiagramBuilder;
 
   [[noreturn]] void ThrowContextMismatch(const Context& context) const;
+  [[noreturn]] void ThrowBadInputIndex(int index) const;
+  [[noreturn]] void ThrowBadOutputIndex(int index) const;
   EventStatus RunForcedEvents(EventKind kind, Context* context) const;
   void Freeze() const { frozen_.store(true, std::memory_order_relaxed); }
 

@@ -98,6 +98,32 @@ TEST(DiagramTest, SubsystemStateIsReachedThroughItsContext) {
   }
 }
 
+TEST(DiagramTest, AChangeUpstreamReachesLeavesInsideASubdiagram) {
+  // acc (state) -> [inner: in -> gain -> out] -> y; changing acc's state must invalidate gain.
+  std::atomic<int> calls{0};
+  DiagramBuilder inner_builder("inner");
+  auto* gain = inner_builder.AddNamedSystem<CountingGain>("gain", 10.0, 1, &calls);
+  inner_builder.ExportInput(gain->get_input_port(0), "in");
+  inner_builder.ExportOutput(gain->get_output_port(0), "out");
+  DiagramBuilder builder("outer");
+  auto* acc = builder.AddNamedSystem<Accumulator>("acc", 1);
+  auto* inner = builder.AddSystem(inner_builder.Build());
+  builder.Connect(*acc, *inner);
+  builder.ExportInput(acc->get_input_port(0), "u");
+  builder.ExportOutput(inner->get_output_port(0), "y");
+  auto diagram = builder.Build();
+  auto context = diagram->CreateDefaultContext();
+  diagram->get_input_port(0).FixValue(context.get(), 1.0);
+  EXPECT_EQ(diagram->get_output_port(0).Eval(*context)[0], 0.0);
+  diagram->GetMutableSubsystemContext(*acc, context.get()).SetDiscreteState(Eigen::VectorXd::Constant(1, 2.0));
+  EXPECT_EQ(diagram->get_output_port(0).Eval(*context)[0], 20.0);
+  EXPECT_EQ(calls, 2);
+  // The diagram input feeds only acc's update, not its output: no recomputation of gain.
+  diagram->get_input_port(0).FixValue(context.get(), 5.0);
+  EXPECT_EQ(diagram->get_output_port(0).Eval(*context)[0], 20.0);
+  EXPECT_EQ(calls, 2);
+}
+
 TEST(DiagramTest, AbstractValuesFlowThroughDiagrams) {
   DiagramBuilder builder("text");
   auto* first = builder.AddNamedSystem<Suffixer>("first", "-a");

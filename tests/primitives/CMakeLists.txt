@@ -1,1 +1,14 @@
-
+# Port-level tests of the primitives library, one executable per block.
+tracepick_add_test(constant_vector_source_test constant_vector_source_test.cc)
+tracepick_add_test(constant_value_source_test constant_value_source_test.cc)
+tracepick_add_test(pass_through_test pass_through_test.cc)
+tracepick_add_test(abstract_pass_through_test abstract_pass_through_test.cc)
+tracepick_add_test(zero_order_hold_test zero_order_hold_test.cc)
+tracepick_add_test(abstract_zero_order_hold_test abstract_zero_order_hold_test.cc)
+tracepick_add_test(multiplexer_test multiplexer_test.cc)
+tracepick_add_test(demultiplexer_test demultiplexer_test.cc)
+tracepick_add_test(gain_test gain_test.cc)
+tracepick_add_test(adder_test adder_test.cc)
+tracepick_add_test(vector_log_test vector_log_test.cc)
+tracepick_add_test(vector_logger_test vector_logger_test.cc)
+tracepick_add_test(random_source_test random_source_test.cc)

@@ -55,11 +55,12 @@ class AbstractValue {
   virtual std::unique_ptr<AbstractValue> Clone() const = 0;
   /// Copies `other` into this value; throws std::logic_error if the types differ.
   virtual void SetFrom(const AbstractValue& other) = 0;
-  virtual const std::type_info& type_info() const = 0;
+  /// The stored type (kept in the base, so type checks on hot paths are one load and compare).
+  const std::type_info& type_info() const { return *type_; }
   std::string type_name() const { return NiceTypeName(type_info()); }
 
  protected:
-  AbstractValue() = default;
+  explicit AbstractValue(const std::type_info& type) : type_(&type) {}
   AbstractValue(const AbstractValue&) = default;
   AbstractValue& operator=(const AbstractValue&) = default;
 
@@ -74,6 +75,8 @@ class AbstractValue {
     if (!is_type<T>()) ThrowTypeMismatch(typeid(T));
     return static_cast<const Value<T>&>(*this);
   }
+
+  const std::type_info* type_;
 };
 
 /// The concrete holder of a T. T must be copy-constructible and copy-assignable.
@@ -83,9 +86,9 @@ class Value final : public AbstractValue {
   static_assert(!std::is_base_of_v<AbstractValue, T>, "Value<AbstractValue> makes no sense");
 
  public:
-  Value() : value_() {}
-  explicit Value(const T& value) : value_(value) {}
-  explicit Value(T&& value) : value_(std::move(value)) {}
+  Value() : AbstractValue(typeid(T)), value_() {}
+  explicit Value(const T& value) : AbstractValue(typeid(T)), value_(value) {}
+  explicit Value(T&& value) : AbstractValue(typeid(T)), value_(std::move(value)) {}
 
   const T& get_value() const { return value_; }
   T& get_mutable_value() { return value_; }
@@ -98,7 +101,6 @@ class Value final : public AbstractValue {
     }
     value_ = static_cast<const Value<T>&>(other).value_;
   }
-  const std::type_info& type_info() const override { return typeid(T); }
 
  private:
   T value_;

@@ -1,4 +1,9 @@
 find_package(benchmark REQUIRED)
 
-add_executable(framework_benchmarks framework_benchmarks.cc)
-target_link_libraries(framework_benchmarks PRIVATE tracepick benchmark::benchmark)
+# One Google Benchmark program per layer: <layer>_benchmarks.cc.
+foreach(program framework_benchmarks kinematics_benchmarks trajectory_benchmarks)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${program}.cc")
+    add_executable(${program} ${program}.cc)
+    target_link_libraries(${program} PRIVATE tracepick benchmark::benchmark)
+  endif()
+endforeach()

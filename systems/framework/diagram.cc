@@ -96,12 +96,7 @@ void Diagram::GetLeafSystemsAndContexts(Context* context,
   ValidateContext(*context);
   auto& diagram_context = static_cast<DiagramContext&>(*context);
   for (int i = 0; i < num_subsystems(); ++i) {
-    Context& sub = diagram_context.mutable_subcontext(i);
-    if (const auto* diagram = dynamic_cast<const Diagram*>(systems_[i].get())) {
-      diagram->GetLeafSystemsAndContexts(&sub, leaves);
-    } else {
-      leaves->emplace_back(static_cast<const LeafSystem*>(systems_[i].get()), &sub);
-    }
+    systems_[i]->GetLeafSystemsAndContexts(&diagram_context.mutable_subcontext(i), leaves);
   }
 }
 

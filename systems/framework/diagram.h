@@ -46,7 +46,6 @@ class Diagram final : public System {
   const Context& GetSubsystemContext(const System& subsystem, const Context& context) const;
   Context& GetMutableSubsystemContext(const System& subsystem, Context* context) const;
 
-  /// Every leaf system with its context, depth first in subsystem order (for the Simulator).
   void GetLeafSystemsAndContexts(Context* context,
                                  std::vector<std::pair<const LeafSystem*, Context*>>* leaves) const override;
 

@@ -29,7 +29,8 @@ class DiagramBuilder {
   DiagramBuilder& operator=(const DiagramBuilder&) = delete;
 
   /// Takes ownership; returns the system for wiring. An unnamed system gets its class name
-  /// (made unique with a suffix); explicitly named systems must have unique names.
+  /// (made unique with a suffix); explicitly named systems must have unique names. If adding
+  /// fails (std::logic_error), the system is destroyed.
   template <class S>
   S* AddSystem(std::unique_ptr<S> system) {
     static_assert(std::is_base_of_v<System, S>, "AddSystem takes a System");

@@ -1,1 +1,27 @@
+# The tracepick command-line tool: build/apps/tracepick.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
+# Everything but main(), as a library so tests/apps can unit-test the pieces (progress bar,
+# statistics) and later subcommands can reuse them.
+add_library(tracepick_cli_lib STATIC
+  tracepick/command_util.cc
+  tracepick/demo_command.cc
+  tracepick/diagram_command.cc
+  tracepick/graphviz_render.cc
+  tracepick/progress_bar.cc
+  tracepick/statistics.cc
+  tracepick/version.cc)
+target_link_libraries(tracepick_cli_lib
+  PUBLIC tracepick tracepick_servo_example CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_definitions(tracepick_cli_lib PRIVATE
+  TRACEPICK_VERSION="${PROJECT_VERSION}"
+  TRACEPICK_BUILD_TYPE="$<IF:$<CONFIG:>,unknown,$<CONFIG>>")
+
+# Named tracepick_cli so it does not clash with the library target `tracepick`.
+add_executable(tracepick_cli tracepick/main.cc)
+target_link_libraries(tracepick_cli PRIVATE tracepick_cli_lib)
+set_target_properties(tracepick_cli PROPERTIES OUTPUT_NAME tracepick)
+
+install(TARGETS tracepick_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,1 +1,2 @@
-
+# Example diagrams built on the framework (not installed).
+add_subdirectory(servo)

@@ -1,0 +1,43 @@
+#include "tracepick/apps/tracepick/statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace tracepick::apps {
+
+Interval WilsonInterval(std::int64_t successes, std::int64_t trials, double z) {
+  if (trials < 0 || successes < 0 || successes > trials) {
+    throw std::invalid_argument("WilsonInterval: need 0 <= successes <= trials, got " + std::to_string(successes) +
+                                " successes out of " + std::to_string(trials));
+  }
+  if (!(z > 0.0) || !std::isfinite(z)) throw std::invalid_argument("WilsonInterval: z must be positive and finite");
+  if (trials == 0) return {0.0, 1.0};
+  const double n = static_cast<double>(trials);
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double denominator = 1.0 + z2 / n;
+  const double center = (p + z2 / (2.0 * n)) / denominator;
+  const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  // At 0 or all successes the bound is exactly 0 or 1; the formula gives it only up to round-off.
+  return {successes == 0 ? 0.0 : std::max(0.0, center - half), successes == trials ? 1.0 : std::min(1.0, center + half)};
+}
+
+double Mean(const std::vector<double>& values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+double Percentile(std::vector<double> values, double p) {
+  if (!(p >= 0.0 && p <= 100.0)) throw std::invalid_argument("Percentile: p must be in [0, 100]");
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
+  const size_t index = rank < 1.0 ? 0 : static_cast<size_t>(rank) - 1;
+  return values[std::min(index, values.size() - 1)];
+}
+
+}  // namespace tracepick::apps

@@ -1,0 +1,231 @@
+// End-to-end tests of build/apps/tracepick: run it as a user would and check exit codes,
+// messages and the files it writes.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+struct Outcome {
+  int exit_code{-1};
+  std::string out, err;
+};
+
+std::string Quote(const std::string& s) {
+  std::string quoted = "'";
+  for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / ("tracepick_cli_test_" + std::string(info->name()) + "_" +
+                                             std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  /// Runs `tracepick args...` (with `env` prepended, e.g. "PATH=/nonexistent").
+  Outcome Tracepick(const std::vector<std::string>& args, const std::string& env = "") const {
+    std::string command = env.empty() ? "" : env + " ";
+    command += Quote(TRACEPICK_CLI);
+    for (const std::string& arg : args) command += " " + Quote(arg);
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    command += " >" + Quote(out.string()) + " 2>" + Quote(err.string());
+    const int status = std::system(command.c_str());
+    Outcome run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = ReadFile(out);
+    run.err = ReadFile(err);
+    return run;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, HelpExitsZeroAndListsTheSubcommands) {
+  const Outcome run = Tracepick({"--help"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  for (const char* word : {"demo", "diagram", "version", "--version"}) {
+    EXPECT_NE(run.out.find(word), std::string::npos) << word << " missing from:\n" << run.out;
+  }
+}
+
+TEST_F(CliTest, EverySubcommandHasHelp) {
+  for (const char* sub : {"demo", "diagram", "version"}) {
+    const Outcome run = Tracepick({sub, "--help"});
+    EXPECT_EQ(run.exit_code, 0) << sub << ": " << run.err;
+    EXPECT_NE(run.out.find(std::string("tracepick ") + sub), std::string::npos) << run.out;
+  }
+  const Outcome demo = Tracepick({"demo", "--help"});
+  for (const char* option : {"--config", "--trials", "--seed", "--threads", "--out"}) {
+    EXPECT_NE(demo.out.find(option), std::string::npos) << option;
+  }
+}
+
+TEST_F(CliTest, PrintsTheVersion) {
+  const std::string expected = std::string("tracepick ") + TRACEPICK_EXPECTED_VERSION;
+  const Outcome flag = Tracepick({"--version"});
+  EXPECT_EQ(flag.exit_code, 0);
+  EXPECT_EQ(flag.out.rfind(expected, 0), 0u) << flag.out;
+  const Outcome command = Tracepick({"version"});
+  EXPECT_EQ(command.exit_code, 0);
+  EXPECT_EQ(command.out, flag.out);
+}
+
+TEST_F(CliTest, UsageErrorsExitWithTwo) {
+  const Outcome bogus = Tracepick({"bogus"});
+  EXPECT_EQ(bogus.exit_code, 2);
+  EXPECT_NE(bogus.err.find("unknown subcommand 'bogus'"), std::string::npos) << bogus.err;
+  const Outcome none = Tracepick({});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("subcommand is required"), std::string::npos) << none.err;
+  const Outcome option = Tracepick({"demo", "--bogus"});
+  EXPECT_EQ(option.exit_code, 2);
+  EXPECT_NE(option.err.find("--bogus"), std::string::npos) << option.err;
+  const Outcome value = Tracepick({"demo", "--trials", "-3"});
+  EXPECT_EQ(value.exit_code, 2) << value.err;
+  const Outcome seed = Tracepick({"demo", "--seed", "-1"});
+  EXPECT_EQ(seed.exit_code, 2) << seed.err;
+  const Outcome extension = Tracepick({"diagram", "--out", (dir_ / "d.png").string()});
+  EXPECT_EQ(extension.exit_code, 2);
+  EXPECT_NE(extension.err.find("unknown extension '.png'"), std::string::npos) << extension.err;
+  EXPECT_EQ(Tracepick({"diagram"}).exit_code, 2);  // --out is required
+}
+
+TEST_F(CliTest, ABadConfigIsARuntimeErrorNamingFileAndKey) {
+  const fs::path config = dir_ / "bad.yaml";
+  std::ofstream(config) << "plant:\n  mass: -1\n";
+  const Outcome run = Tracepick({"demo", "--config", config.string(), "--out", (dir_ / "out").string()});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("tracepick demo: error: " + config.string() + ":2: key 'plant.mass'"), std::string::npos)
+      << run.err;
+  const Outcome missing = Tracepick({"diagram", "--config", (dir_ / "none.yaml").string(), "--out", "x.dot"});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("cannot open the config file"), std::string::npos) << missing.err;
+}
+
+TEST_F(CliTest, DemoWritesItsFiles) {
+  const fs::path out = dir_ / "demo";
+  const Outcome run = Tracepick({"demo", "--trials", "8", "--threads", "2", "--out", out.string(), "--config",
+                             TRACEPICK_SERVO_YAML});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* file : {"log.csv", "diagram.dot", "trials.jsonl", "summary.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+    EXPECT_NE(run.out.find((out / file).string()), std::string::npos) << "the demo should say where " << file << " is";
+  }
+  EXPECT_NE(run.out.find("overshoot"), std::string::npos);
+  EXPECT_NE(run.err.find("8/8 100.0%"), std::string::npos) << "progress on stderr:\n" << run.err;
+
+  const Json summary = Json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary.at("trials").get<int>(), 8);
+  EXPECT_EQ(summary.at("threads").get<int>(), 2);
+  EXPECT_EQ(summary.at("seed").get<std::uint64_t>(), 0u);
+  EXPECT_EQ(summary.at("version").get<std::string>(), TRACEPICK_EXPECTED_VERSION);
+  const int successes = summary.at("successes").get<int>();
+  EXPECT_LE(successes, 8);
+  EXPECT_DOUBLE_EQ(summary.at("success_rate").get<double>(), successes / 8.0);
+  const auto ci = summary.at("success_rate_ci95");
+  ASSERT_EQ(ci.size(), 2u);
+  EXPECT_LE(ci[0].get<double>(), successes / 8.0);
+  EXPECT_GE(ci[1].get<double>(), successes / 8.0);
+  EXPECT_TRUE(summary.at("settling_time_mean_s").is_number());
+  EXPECT_TRUE(summary.at("settling_time_p95_s").is_number());
+
+  std::istringstream lines(ReadFile(out / "trials.jsonl"));
+  std::string line;
+  int index = 0, line_successes = 0;
+  while (std::getline(lines, line)) {
+    const Json trial = Json::parse(line);
+    EXPECT_EQ(trial.at("trial").get<int>(), index++);  // in trial order
+    for (const char* key : {"seed", "mass", "stiffness", "damping", "overshoot_pct", "settling_time_s",
+                            "steady_state_error", "success"}) {
+      EXPECT_TRUE(trial.contains(key)) << key << " missing in " << line;
+    }
+    line_successes += trial.at("success").get<bool>() ? 1 : 0;
+  }
+  EXPECT_EQ(index, 8);
+  EXPECT_EQ(line_successes, successes);
+
+  const std::string csv = ReadFile(out / "log.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "time,setpoint,position,velocity,command");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1001);  // header + 1 s at 1 kHz, both ends
+  EXPECT_NE(ReadFile(out / "diagram.dot").find("digraph"), std::string::npos);
+}
+
+TEST_F(CliTest, DemoResultsDoNotDependOnTheThreadCount) {
+  std::vector<Json> summaries;
+  std::vector<std::string> trials, logs;
+  for (const char* threads : {"1", "2", "3"}) {
+    const fs::path out = dir_ / (std::string("t") + threads);
+    const Outcome run = Tracepick({"demo", "--trials", "24", "--seed", "7", "--threads", threads, "--out", out.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    Json summary = Json::parse(ReadFile(out / "summary.json"));
+    EXPECT_EQ(summary.at("threads").get<int>(), std::stoi(threads));
+    summary.erase("threads");
+    summaries.push_back(summary);
+    trials.push_back(ReadFile(out / "trials.jsonl"));
+    logs.push_back(ReadFile(out / "log.csv"));
+  }
+  for (size_t i = 1; i < summaries.size(); ++i) {
+    EXPECT_EQ(summaries[i], summaries[0]) << summaries[i].dump(2) << "\nvs\n" << summaries[0].dump(2);
+    EXPECT_EQ(trials[i], trials[0]);  // byte for byte: same numbers, same order
+    EXPECT_EQ(logs[i], logs[0]);
+  }
+  EXPECT_EQ(std::count(trials[0].begin(), trials[0].end(), '\n'), 24);
+}
+
+TEST_F(CliTest, DiagramWritesDotAndSvg) {
+  const Outcome dot = Tracepick({"diagram", "--out", (dir_ / "sub" / "servo.dot").string()});
+  ASSERT_EQ(dot.exit_code, 0) << dot.err;
+  const std::string text = ReadFile(dir_ / "sub" / "servo.dot");
+  EXPECT_EQ(text.rfind("digraph", 0), 0u);
+  EXPECT_NE(text.find("MassSpringDamperPlant"), std::string::npos);
+  if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "Graphviz 'dot' is not installed";
+  const Outcome svg = Tracepick({"diagram", "--out", (dir_ / "servo.svg").string()});
+  ASSERT_EQ(svg.exit_code, 0) << svg.err;
+  EXPECT_NE(ReadFile(dir_ / "servo.svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / ("servo.svg." + std::to_string(::getpid()) + ".dot")));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_NE(entry.path().extension(), ".dot") << "left a temporary file: " << entry.path();
+  }
+}
+
+TEST_F(CliTest, WithoutGraphvizSvgFailsClearlyAndTheDemoSkipsIt) {
+  const Outcome svg = Tracepick({"diagram", "--out", (dir_ / "servo.svg").string()}, "PATH=/nonexistent");
+  EXPECT_EQ(svg.exit_code, 1);
+  EXPECT_NE(svg.err.find("Graphviz 'dot' is not on PATH"), std::string::npos) << svg.err;
+  const fs::path out = dir_ / "demo";
+  const Outcome demo = Tracepick({"demo", "--trials", "2", "--out", out.string()}, "PATH=/nonexistent");
+  EXPECT_EQ(demo.exit_code, 0) << demo.err;
+  EXPECT_TRUE(fs::exists(out / "diagram.dot"));
+  EXPECT_FALSE(fs::exists(out / "diagram.svg"));
+  EXPECT_NE(demo.out.find("diagram.svg skipped"), std::string::npos) << demo.out;
+}
+
+}  // namespace

@@ -1,3 +1,4 @@
 add_subdirectory(framework)
 add_subdirectory(analysis)
 add_subdirectory(primitives)
+add_subdirectory(motion)

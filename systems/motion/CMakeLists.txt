@@ -1,0 +1,3 @@
+# Motion: robot models, kinematics and inverse kinematics, trajectories (algorithms; the blocks
+# that wrap them live in systems/pick/).
+add_subdirectory(trajectory)

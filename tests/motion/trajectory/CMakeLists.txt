@@ -1,0 +1,8 @@
+# Joint-space trajectory generation: 1-D profiles, synchronized plans, randomized properties.
+tracepick_add_test(kinematic_limits_test kinematic_limits_test.cc)
+tracepick_add_test(trapezoidal_profile_test trapezoidal_profile_test.cc)
+tracepick_add_test(double_s_profile_test double_s_profile_test.cc)
+tracepick_add_test(joint_trajectory_test joint_trajectory_test.cc)
+tracepick_add_test(trajectory_planner_test trajectory_planner_test.cc)
+tracepick_add_test(trajectory_property_test trajectory_property_test.cc)
+tracepick_add_test(trajectory_allocation_test trajectory_allocation_test.cc)

@@ -1,0 +1,2 @@
+target_sources(tracepick PRIVATE
+  trajectory_block.cc)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tracepick/systems/motion/trajectory/trajectory_options.h"
+
+namespace tracepick::pick {
+
+/// What the sequencer asks of a TrajectoryBlock: move through `waypoints` (the start is the
+/// block's current reference, so it is not listed), at rest at each. A request is identified by
+/// its sequence number: a new number starts a new motion; 0 means "no request".
+struct JointMotionRequest {
+  std::uint64_t sequence{0};
+  std::vector<Eigen::VectorXd> waypoints;
+  motion::ProfileType profile{motion::ProfileType::kTrapezoidal};
+  motion::Synchronization synchronization{motion::Synchronization::kTime};
+};
+
+/// What a TrajectoryBlock reports about the last request it saw.
+struct JointMotionStatus {
+  enum class State {
+    kIdle,      ///< no request yet: holding the initial configuration
+    kMoving,    ///< following the planned trajectory
+    kDone,      ///< reached the last waypoint (at rest)
+    kRejected,  ///< the request was invalid or arrived while moving; holding position
+  };
+  std::uint64_t sequence{0};  ///< the request this status is about
+  State state{State::kIdle};
+  std::string message;        ///< why a request was rejected
+  double start_time{0.0};     ///< when the motion started (s, context time)
+  double duration{0.0};       ///< planned duration (s)
+
+  bool done() const { return state == State::kDone; }
+};
+
+const char* to_string(JointMotionStatus::State state);
+
+}  // namespace tracepick::pick

@@ -1,0 +1,1 @@
+tracepick_add_test(trajectory_block_test trajectory_block_test.cc)

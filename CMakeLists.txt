@@ -46,6 +46,7 @@ target_compile_features(tracepick PUBLIC cxx_std_17)
 # Each layer adds its sources to the tracepick target.
 add_subdirectory(common)
 add_subdirectory(systems)
+add_subdirectory(perception)
 
 add_subdirectory(examples)
 add_subdirectory(apps)

@@ -1,2 +1,3 @@
 target_sources(tracepick PRIVATE
+  grasp_pose_solver.cc
   trajectory_block.cc)

@@ -1,1 +1,2 @@
 tracepick_add_test(trajectory_block_test trajectory_block_test.cc)
+tracepick_add_test(grasp_pose_solver_test grasp_pose_solver_test.cc)

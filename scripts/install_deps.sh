@@ -18,6 +18,10 @@ PACKAGES=(
   pkg-config
   git
   libeigen3-dev        # linear algebra (Eigen3::Eigen)
+  liburdfdom-dev       # URDF parser for robot models (systems/motion/kinematics)
+  liburdfdom-headers-dev  # urdfdom's model headers
+  libnlopt-cxx-dev     # NLopt (nlopt.hpp) for the numeric IK (systems/motion/ik)
+  libfcl-dev libccd-dev  # FCL collision checking (systems/motion/collision)
   libgtest-dev         # GoogleTest
   libgmock-dev         # GoogleMock
   googletest           # GoogleTest sources / CMake package

@@ -1,3 +1,4 @@
 # Motion: robot models, kinematics and inverse kinematics, trajectories (algorithms; the blocks
 # that wrap them live in systems/pick/).
+add_subdirectory(kinematics)
 add_subdirectory(trajectory)

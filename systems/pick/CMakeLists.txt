@@ -1,3 +1,4 @@
 target_sources(tracepick PRIVATE
   grasp_pose_solver.cc
+  ik_block.cc
   trajectory_block.cc)

@@ -2,3 +2,4 @@
 # that wrap them live in systems/pick/).
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)
+add_subdirectory(ik)

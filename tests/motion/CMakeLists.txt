@@ -1,2 +1,3 @@
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)
+add_subdirectory(ik)

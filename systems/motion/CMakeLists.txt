@@ -2,4 +2,5 @@
 # that wrap them live in systems/pick/).
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)
+add_subdirectory(collision)
 add_subdirectory(ik)

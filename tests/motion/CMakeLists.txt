@@ -1,3 +1,4 @@
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)
+add_subdirectory(collision)
 add_subdirectory(ik)

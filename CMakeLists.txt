@@ -48,11 +48,15 @@ add_subdirectory(common)
 add_subdirectory(systems)
 add_subdirectory(perception)
 
+# Before the subdirectories, so examples can register their own smoke tests.
+if(TRACEPICK_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(examples)
 add_subdirectory(apps)
 
 if(TRACEPICK_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(TRACEPICK_BUILD_BENCHMARKS)

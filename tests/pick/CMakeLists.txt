@@ -1,3 +1,4 @@
 tracepick_add_test(trajectory_block_test trajectory_block_test.cc)
 tracepick_add_test(grasp_pose_solver_test grasp_pose_solver_test.cc)
 tracepick_add_test(ik_block_test ik_block_test.cc)
+tracepick_add_test(grasp_pose_block_test grasp_pose_block_test.cc)

@@ -1,2 +1,3 @@
 # Example diagrams built on the framework (not installed).
 add_subdirectory(servo)
+add_subdirectory(pick_motion)

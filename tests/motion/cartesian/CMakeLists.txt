@@ -1,0 +1,1 @@
+tracepick_add_test(cartesian_line_test cartesian_line_test.cc)

@@ -11,6 +11,7 @@ function(tracepick_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(test_utilities)
 add_subdirectory(framework)
 add_subdirectory(analysis)
 add_subdirectory(primitives)

@@ -1,3 +1,4 @@
 tracepick_add_test(simulator_test simulator_test.cc)
 tracepick_add_test(simulator_allocation_test simulator_allocation_test.cc)
+target_link_libraries(simulator_allocation_test PRIVATE tracepick_allocation_counter)
 tracepick_add_test(monte_carlo_test monte_carlo_test.cc)

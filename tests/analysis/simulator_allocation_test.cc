@@ -1,42 +1,18 @@
 // Stepping a diagram must not touch the heap once it is initialized: allocation in the hot loop
-// is what made Drake's event dispatch slow (drake issues 14543, 14950). This executable replaces
-// the global operator new to count allocations while a guard is active.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// is what made Drake's event dispatch slow (drake issues 14543, 14950). Every malloc counts,
+// Eigen's included (tests/test_utilities/allocation_counter.h).
 
 #include <gtest/gtest.h>
 
 #include "tracepick/systems/analysis/simulator.h"
 #include "tracepick/systems/framework/diagram_builder.h"
 #include "tracepick/tests/framework/test_systems.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tracepick/tests/test_utilities/allocation_counter.h"
 
 namespace tracepick::systems {
 namespace {
 
-class CountAllocations {
- public:
-  CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using tracepick::test::CountAllocations;
 
 TEST(SimulatorAllocationTest, AdvanceToDoesNotAllocateAfterInitialize) {
   DiagramBuilder builder("servo");

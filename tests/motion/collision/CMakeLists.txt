@@ -5,3 +5,4 @@ tracepick_add_test(allowed_collision_matrix_test allowed_collision_matrix_test.c
 tracepick_add_test(collision_checker_test collision_checker_test.cc)
 tracepick_add_test(path_check_test path_check_test.cc)
 tracepick_add_test(collision_allocation_test collision_allocation_test.cc)
+target_link_libraries(collision_allocation_test PRIVATE tracepick_allocation_counter)

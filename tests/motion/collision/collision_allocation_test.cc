@@ -1,40 +1,19 @@
 // Collision queries run inside planners' inner loops: tree FK into a reused vector allocates
 // nothing, and the checker adds no allocations to FCL's own.
-// Eigen allocates with malloc, not operator new, so this executable interposes malloc itself
-// (glibc's __libc_malloc is the real one) and counts calls while a guard is active.
-
-#include <atomic>
-#include <cstddef>
+// Every malloc counts, Eigen's included (tests/test_utilities/allocation_counter.h).
 
 #include <gtest/gtest.h>
+
+#include "tracepick/tests/test_utilities/allocation_counter.h"
 
 #include "collision_test_util.h"
 #include "tracepick/systems/motion/collision/collision_checker.h"
 #include "tracepick/systems/motion/collision/robot_link_poses.h"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void* __libc_malloc(std::size_t size) noexcept;
-extern "C" void* malloc(std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-
 namespace tracepick::motion {
 namespace {
 
-class CountAllocations {
- public:
-  CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using tracepick::test::CountAllocations;
 
 TEST(CollisionAllocationTest, LinkPosesIntoAReusedVectorDoNotAllocate) {
   const RobotLinkPoses poses(test::Ur10Model());

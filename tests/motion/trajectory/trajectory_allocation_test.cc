@@ -1,38 +1,17 @@
 // Planning allocates only the returned trajectory's own storage; replanning into a trajectory
-// and evaluating into a reused state allocate nothing: both run in control loops. Eigen allocates
-// with malloc, not operator new, so this executable interposes malloc itself (glibc's
-// __libc_malloc is the real one) and counts calls while a guard is active.
-
-#include <atomic>
-#include <cstddef>
+// and evaluating into a reused state allocate nothing: both run in control loops. Every malloc
+// counts, Eigen's included (tests/test_utilities/allocation_counter.h).
 
 #include <gtest/gtest.h>
 
+#include "tracepick/tests/test_utilities/allocation_counter.h"
+
 #include "tracepick/systems/motion/trajectory/trajectory_planner.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void* __libc_malloc(std::size_t size) noexcept;
-extern "C" void* malloc(std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
 
 namespace tracepick::motion {
 namespace {
 
-class CountAllocations {
- public:
-  CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using tracepick::test::CountAllocations;
 
 KinematicLimits Ur10Limits() {
   KinematicLimits limits;

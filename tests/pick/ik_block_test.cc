@@ -120,10 +120,40 @@ TEST_F(IkBlockTest, TheThesisLimitSetRestrictsSolutions) {
   EXPECT_TRUE(limits.Contains(answer.q, 1e-12));
 }
 
+TEST_F(IkBlockTest, FreeYawFindsASuctionPoseTheExactYawCannotReach) {
+  // Wrist 3 limited to +-0.5 rad: a target turned 2 rad about the pad axis is out of reach
+  // exactly, but a suction pick may turn about that axis.
+  const motion::JointLimits ur10 = motion::JointLimits::Ur10Default();
+  Eigen::VectorXd lower = ur10.lower(), upper = ur10.upper();
+  lower[5] = -0.5;
+  upper[5] = 0.5;
+  const motion::JointLimits narrow("narrow_wrist_3", ur10.joint_names(), lower, upper, ur10.velocity(),
+                                   ur10.acceleration());
+  const Vector6d q = (Vector6d() << 0.3, -1.4, 1.6, -1.8, -1.57, 0.2).finished();
+  const Eigen::Isometry3d target = ToolPose(q) * Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitZ());
+
+  IkBlock exact(kinematics_, X_ET_, narrow);
+  PortHarness e(exact);
+  e.Fix("X_RT", target).Fix("q_seed", Eigen::VectorXd(q));
+  EXPECT_FALSE(e.Eval<IkAnswer>("answer").ok);
+
+  IkBlock free_yaw(kinematics_, X_ET_, narrow, nullptr, 36);
+  PortHarness f(free_yaw);
+  f.Fix("X_RT", target).Fix("q_seed", Eigen::VectorXd(q));
+  const IkAnswer& answer = f.Eval<IkAnswer>("answer");
+  ASSERT_TRUE(answer.ok) << answer.reason;
+  EXPECT_TRUE(narrow.Contains(answer.q, 1e-12));
+  const Eigen::Isometry3d reached = ToolPose(answer.q);
+  EXPECT_LT((reached.translation() - target.translation()).norm(), 1e-9);
+  EXPECT_GT(reached.linear().col(2).dot(target.linear().col(2)), 1.0 - 1e-12);  // same pad axis
+}
+
 TEST_F(IkBlockTest, BadConstructionIsReported) {
   motion::JointLimits two("two", {"a", "b"}, Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 1),
                           Eigen::Vector2d(1, 1));
   TRACEPICK_EXPECT_THROWS_MESSAGE(IkBlock(kinematics_, X_ET_, two), std::logic_error, "have 2 joints; a UR arm has 6");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(IkBlock(kinematics_, X_ET_, motion::JointLimits::Ur10Default(), nullptr, -1),
+                                  std::logic_error, "free_yaw_samples must be >= 0, got -1");
 }
 
 }  // namespace

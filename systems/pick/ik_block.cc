@@ -26,13 +26,10 @@ IkBlock::IkBlock(motion::UrKinematics kinematics, const Eigen::Isometry3d& X_ET,
   if (!X_ET_.matrix().allFinite()) throw std::logic_error("IkBlock: the tool offset X_ET is not finite");
   DeclareAbstractInputPort("X_RT", Eigen::Isometry3d::Identity());
   DeclareVectorInputPort("q_seed", 6);
-  answer_cache_ = DeclareCacheEntry<IkAnswer>(
-      "ik answer", IkAnswer{}, [this](const Context& c, IkAnswer* answer) { CalcAnswer(c, answer); },
-      {all_input_ports_ticket()});
-  DeclareAbstractOutputPort<IkAnswer>(
-      "answer", IkAnswer{}, [this](const Context& c, IkAnswer* answer) { *answer = EvalCacheEntry<IkAnswer>(c, answer_cache_); },
-      {cache_entry_ticket(answer_cache_)});
-  DeclareVectorOutputPort("q", 6, &IkBlock::CalcQ, {cache_entry_ticket(answer_cache_)});
+  // The answer port caches the solve; q reads it, so the IK runs once per input change.
+  const auto& answer = static_cast<const systems::LeafOutputPort&>(
+      DeclareAbstractOutputPort("answer", &IkBlock::CalcAnswer, {all_input_ports_ticket()}));
+  DeclareVectorOutputPort("q", 6, &IkBlock::CalcQ, {cache_entry_ticket(answer.cache_entry().index())});
 }
 
 void IkBlock::CalcAnswer(const Context& context, IkAnswer* answer) const {
@@ -77,7 +74,7 @@ void IkBlock::CalcAnswer(const Context& context, IkAnswer* answer) const {
 }
 
 void IkBlock::CalcQ(const Context& context, Eigen::VectorXd* q) const {
-  *q = EvalCacheEntry<IkAnswer>(context, answer_cache_).q;
+  *q = get_output_port(0).Eval<IkAnswer>(context).q;
 }
 
 }  // namespace tracepick::pick

@@ -57,7 +57,6 @@ class IkBlock final : public systems::LeafSystem {
   motion::JointLimits limits_;
   Filter filter_;
   int free_yaw_samples_;
-  int answer_cache_{-1};
 };
 
 }  // namespace tracepick::pick

@@ -105,22 +105,30 @@ UrKinematics::UrKinematics(const DhParameters& dh) : dh_(dh), has_calibration_(d
   }
 }
 
+namespace {
+
+// Moves the frame (axes c0, c1, c2, origin p) from DH frame i-1 to frame i:
+// A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha), applied per column.
+template <typename Link>
+[[gnu::always_inline]] inline void StepDhFrame(const Link& l, double q, Eigen::Vector3d& c0, Eigen::Vector3d& c1,
+                                               Eigen::Vector3d& c2, Eigen::Vector3d& p) {
+  const double theta = q + l.theta_offset;
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const Eigen::Vector3d u = ct * c0 + st * c1;
+  const Eigen::Vector3d w = ct * c1 - st * c0;
+  p += l.a * u + l.d * c2;
+  c0 = u;
+  c1 = l.cos_alpha * w + l.sin_alpha * c2;
+  c2 = l.cos_alpha * c2 - l.sin_alpha * w;
+}
+
+}  // namespace
+
 void UrKinematics::Forward(const std::array<Link, 6>& links, const Vector6d& q, Eigen::Matrix3d* R_out,
                            Eigen::Vector3d* p_out) {
-  // R = R A_i, written per column: A_i = Rz(theta) Tz(d) Tx(a) Rx(alpha).
   Eigen::Vector3d c0 = Eigen::Vector3d::UnitX(), c1 = Eigen::Vector3d::UnitY(), c2 = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (int i = 0; i < 6; ++i) {
-    const Link& l = links[i];
-    const double theta = q[i] + l.theta_offset;
-    const double ct = std::cos(theta), st = std::sin(theta);
-    const Eigen::Vector3d u = ct * c0 + st * c1;
-    const Eigen::Vector3d w = ct * c1 - st * c0;
-    p += l.a * u + l.d * c2;
-    c0 = u;
-    c1 = l.cos_alpha * w + l.sin_alpha * c2;
-    c2 = l.cos_alpha * c2 - l.sin_alpha * w;
-  }
+  for (int i = 0; i < 6; ++i) StepDhFrame(links[i], q[i], c0, c1, c2, p);
   R_out->col(0) = c0;
   R_out->col(1) = c1;
   R_out->col(2) = c2;
@@ -135,15 +143,7 @@ void UrKinematics::Jacobian(const std::array<Link, 6>& links, const Vector6d& q,
     // Joint i turns about z of DH frame i-1, through its origin.
     J->col(i).head<3>() = c2;
     origins[i] = p;
-    const Link& l = links[i];
-    const double theta = q[i] + l.theta_offset;
-    const double ct = std::cos(theta), st = std::sin(theta);
-    const Eigen::Vector3d u = ct * c0 + st * c1;
-    const Eigen::Vector3d w = ct * c1 - st * c0;
-    p += l.a * u + l.d * c2;
-    c0 = u;
-    c1 = l.cos_alpha * w + l.sin_alpha * c2;
-    c2 = l.cos_alpha * c2 - l.sin_alpha * w;
+    StepDhFrame(links[i], q[i], c0, c1, c2, p);
   }
   for (int i = 0; i < 6; ++i) {
     const Eigen::Vector3d axis = J->col(i).head<3>();

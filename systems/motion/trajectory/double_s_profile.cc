@@ -9,8 +9,6 @@ namespace tracepick::motion {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// See TrapezoidalProfile: slack for the rounding of a caller's max() over joints.
-constexpr double kDurationSlack = 1e-12;
 
 void CheckArguments(const char* where, double distance, double max_velocity, double max_acceleration,
                     double max_jerk) {
@@ -116,12 +114,7 @@ DoubleSProfile DoubleSProfile::WithDuration(double distance, double max_velocity
   internal::CheckFinite(kWhere, "duration", duration);
   const DoubleSProfile optimal = TimeOptimal(distance, max_velocity, max_acceleration, max_jerk);
   if (duration <= optimal.duration_) {
-    if (duration < optimal.duration_ * (1.0 - kDurationSlack)) {
-      internal::ThrowBadArgument(kWhere, "duration " + internal::NumberText(duration) +
-                                             " is shorter than the minimum " +
-                                             internal::NumberText(optimal.duration_) + " for distance " +
-                                             internal::NumberText(distance));
-    }
+    internal::CheckNotFasterThanOptimal(kWhere, duration, optimal.duration_, distance);
     return optimal;
   }
   const double d = optimal.distance_;

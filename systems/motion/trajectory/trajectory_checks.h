@@ -33,6 +33,18 @@ inline void CheckFinite(const char* where, const char* what, double value) {
   if (!std::isfinite(value)) ThrowBadArgument(where, std::string(what) + " must be finite, got " + NumberText(value));
 }
 
+/// A re-timed profile cannot be faster than the time-optimal one. A duration up to 1e-12
+/// (relative) below the optimum is the rounding of the caller's max() over joints, not a request
+/// for an infeasible motion, and is accepted as the optimum.
+inline void CheckNotFasterThanOptimal(const char* where, double duration, double optimal_duration,
+                                      double distance) {
+  constexpr double kDurationSlack = 1e-12;
+  if (duration < optimal_duration * (1.0 - kDurationSlack)) {
+    ThrowBadArgument(where, "duration " + NumberText(duration) + " is shorter than the minimum " +
+                                NumberText(optimal_duration) + " for distance " + NumberText(distance));
+  }
+}
+
 inline void CheckTime(const char* where, double t) {
   if (std::isnan(t)) ThrowBadArgument(where, "the time is NaN");
 }

@@ -8,10 +8,6 @@
 namespace tracepick::motion {
 namespace {
 
-// A requested duration this far below the optimum is the rounding of the caller's max() over
-// joints, not a request for an infeasible motion.
-constexpr double kDurationSlack = 1e-12;
-
 void CheckArguments(const char* where, double distance, double max_velocity, double max_acceleration) {
   internal::CheckFinite(where, "distance", distance);
   internal::CheckPositiveFinite(where, "max_velocity", max_velocity);
@@ -67,12 +63,7 @@ TrapezoidalProfile TrapezoidalProfile::WithDuration(double distance, double max_
   internal::CheckFinite(kWhere, "duration", duration);
   const TrapezoidalProfile optimal = TimeOptimal(distance, max_velocity, max_acceleration);
   if (duration <= optimal.duration_) {
-    if (duration < optimal.duration_ * (1.0 - kDurationSlack)) {
-      internal::ThrowBadArgument(kWhere, "duration " + internal::NumberText(duration) +
-                                             " is shorter than the minimum " +
-                                             internal::NumberText(optimal.duration_) + " for distance " +
-                                             internal::NumberText(distance));
-    }
+    internal::CheckNotFasterThanOptimal(kWhere, duration, optimal.duration_, distance);
     return optimal;
   }
   const double d = optimal.distance_;

@@ -47,6 +47,7 @@ target_compile_features(tracepick PUBLIC cxx_std_17)
 add_subdirectory(common)
 add_subdirectory(systems)
 add_subdirectory(perception)
+add_subdirectory(plants)
 
 # Before the subdirectories, so examples can register their own smoke tests.
 if(TRACEPICK_BUILD_TESTS)

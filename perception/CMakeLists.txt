@@ -1,4 +1,11 @@
 target_sources(tracepick PRIVATE
   camera_intrinsics.cc
   camera_projection.cc
-  depth_image.cc)
+  color_image.cc
+  depth_image.cc
+  label_image.cc)
+# Dataset I/O, labels, preprocessing, metrics (core library, OpenCV for image files).
+add_subdirectory(dataset)
+add_subdirectory(labels)
+# The FCN in libtorch: its own library, tracepick::fcn, so <torch/torch.h> stays out of the core.
+add_subdirectory(fcn)

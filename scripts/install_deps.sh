@@ -22,6 +22,10 @@ PACKAGES=(
   liburdfdom-headers-dev  # urdfdom's model headers
   libnlopt-cxx-dev     # NLopt (nlopt.hpp) for the numeric IK (systems/motion/ik)
   libfcl-dev libccd-dev  # FCL collision checking (systems/motion/collision)
+  libompl-dev          # OMPL sampling planners, fallback when a straight joint path collides
+  libbullet-dev        # Bullet physics, double precision (bullet-float64.pc) for plants/bullet
+  libopencv-dev        # image files (PNG depth/color), image processing for perception/
+  libtorch-dev         # libtorch (CPU) for the FCN in perception/fcn
   libgtest-dev         # GoogleTest
   libgmock-dev         # GoogleMock
   googletest           # GoogleTest sources / CMake package

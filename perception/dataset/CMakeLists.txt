@@ -1,0 +1,1 @@
+# LabelMe / dataset I/O and preprocessing (core library).

@@ -1,0 +1,1 @@
+# The FCN in libtorch: library tracepick_fcn (alias tracepick::fcn).

@@ -1,0 +1,1 @@
+# Label images, grasp rectangles, augmentation (core library).

@@ -1,0 +1,1 @@
+# Bullet plant: library tracepick_bullet (alias tracepick::bullet).

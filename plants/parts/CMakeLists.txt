@@ -1,0 +1,1 @@
+# Parts catalogue, part mesh generators (core library).

@@ -1,0 +1,1 @@
+# Depth / part-id / color renderer of triangle meshes (core library).

@@ -1,0 +1,1 @@
+# Tests of the bullet layer (ctest prefix bullet.).

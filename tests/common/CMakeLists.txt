@@ -1,0 +1,1 @@
+tracepick_add_test(triangle_mesh_geometry_test triangle_mesh_test.cc)

@@ -1,0 +1,1 @@
+# Tests of the fcn layer (ctest prefix fcn.).

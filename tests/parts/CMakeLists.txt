@@ -1,0 +1,1 @@
+# Tests of the parts layer (ctest prefix parts.).

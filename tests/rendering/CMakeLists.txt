@@ -1,0 +1,1 @@
+# Tests of the rendering layer (ctest prefix rendering.).

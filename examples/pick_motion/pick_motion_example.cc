@@ -1,6 +1,6 @@
 // One bin pick on the UR10 with the modular gripper's suction cup (tcp_s): home -> pre-grasp
 // (joint space), pre-grasp -> grasp and grasp -> lift (straight tool lines), lift -> place (joint
-// space). Every segment is checked for collisions against a table and the bin. Prints each
+// space, around obstacles when the straight path collides). Every segment is checked for collisions against a table and the bin. Prints each
 // segment and exits non-zero if any step fails.
 
 #include <algorithm>
@@ -20,6 +20,8 @@
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 #include "tracepick/systems/motion/kinematics/robot_model.h"
 #include "tracepick/systems/motion/kinematics/ur_kinematics.h"
+#include "tracepick/systems/motion/planning/collision_free_path.h"
+#include "tracepick/systems/motion/trajectory/path_trajectory.h"
 #include "tracepick/systems/motion/trajectory/trajectory_planner.h"
 
 namespace tracepick::motion {
@@ -28,7 +30,6 @@ namespace {
 constexpr double kFingers = 0.02;        // finger_left_joint opening (m) for every check
 constexpr double kSampleDt = 0.01;       // s, joint-space trajectory samples for the check
 constexpr double kCheckStep = 0.005;     // m, largest geometry motion between collision checks
-constexpr double kLineToolSpeed = 0.05;  // m/s, tool speed on the Cartesian lines
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 Eigen::Isometry3d ToolDownAt(const Eigen::Vector3d& p) {
@@ -112,29 +113,27 @@ void ReportCollision(const PathCheckResult& check) {
   }
 }
 
-Segment JointMotion(const std::string& name, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
-                    const KinematicLimits& kinematic_limits, CollisionChecker* checker) {
-  const JointTrajectory trajectory = PlanPath({q_a, q_b}, kinematic_limits);
+// The straight joint path when it is free, else a path around the obstacles (OMPL RRTConnect),
+// time-parameterized with stops at its waypoints.
+std::optional<Segment> JointMotion(const std::string& name, const Eigen::VectorXd& q_a, const Eigen::VectorXd& q_b,
+                                   const JointLimits& limits, CollisionChecker* checker) {
+  const CollisionFreePathResult path =
+      PlanCollisionFreePath(checker, WithFingers(q_a), WithFingers(q_b), limits, CollisionFreePathOptions());
+  if (!path.ok) {
+    std::printf("segment %-22s no collision-free path: %s\n", name.c_str(), path.reason.c_str());
+    return std::nullopt;
+  }
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const Eigen::VectorXd& q : path.waypoints) waypoints.push_back(q.head(6));
+  const JointTrajectory trajectory =
+      PlanPath(waypoints, KinematicLimits(limits.velocity(), limits.acceleration()));
   const JointTrajectory::Samples samples = trajectory.Sample(kSampleDt);
   const PathCheckResult check = CheckSamples(checker, samples.position);
-  Segment segment{name, trajectory.duration(), !check.in_collision, {q_a, q_b}};
+  Segment segment{name, trajectory.duration(), !check.in_collision, waypoints};
+  std::printf("  %s\n", path.reason.c_str());
   Print(segment);
   ReportCollision(check);
   return segment;
-}
-
-// Constant tool speed, slowed where a joint would exceed half its velocity limit (no ramps).
-double LineDuration(const std::vector<Eigen::VectorXd>& waypoints, double length,
-                    const Eigen::VectorXd& max_velocity) {
-  if (waypoints.size() < 2) return 0.0;
-  const double step_length = length / static_cast<double>(waypoints.size() - 1);
-  double duration = 0.0;
-  for (size_t i = 1; i < waypoints.size(); ++i) {
-    const double joint_time =
-        ((waypoints[i] - waypoints[i - 1]).cwiseAbs().array() / (0.5 * max_velocity.array())).maxCoeff();
-    duration += std::max(step_length / kLineToolSpeed, joint_time);
-  }
-  return duration;
 }
 
 std::optional<Segment> LineMotion(const std::string& name, const UrKinematics& kinematics,
@@ -149,8 +148,10 @@ std::optional<Segment> LineMotion(const std::string& name, const UrKinematics& k
   Eigen::MatrixXd positions(6, line.waypoints.size());
   for (size_t i = 0; i < line.waypoints.size(); ++i) positions.col(i) = line.waypoints[i];
   const PathCheckResult check = CheckSamples(checker, positions);
-  Segment segment{name, LineDuration(line.waypoints, (X_b.translation() - X_a.translation()).norm(), limits.velocity()),
-                  !check.in_collision, line.waypoints};
+  // Timed along the line without stopping at its samples, at half the joint limits (a gentle
+  // approach): PathTrajectory keeps every joint within them.
+  const PathTrajectory timed(line.waypoints, KinematicLimits(0.5 * limits.velocity(), 0.5 * limits.acceleration()));
+  Segment segment{name, timed.duration(), !check.in_collision, line.waypoints};
   Print(segment);
   ReportCollision(check);
   return segment;
@@ -160,7 +161,6 @@ int Run() {
   const RobotModel model = RobotModel::FromUrdfFile(FindModelFile("ur10/ur10.urdf"));
   const UrKinematics kinematics;
   const JointLimits limits = JointLimits::Ur10Default();
-  const KinematicLimits kinematic_limits(limits.velocity(), limits.acceleration());
   const Eigen::Isometry3d X_ET = model.CalcFixedPose("tool0", "tcp_s");
 
   // Scene, in base_link (the robot's root and the IK base frame): the base stands on a table
@@ -200,7 +200,9 @@ int Run() {
   if (!q_place) return 1;
 
   std::vector<Segment> segments;
-  segments.push_back(JointMotion("home -> pre-grasp", q_home, *q_pregrasp, kinematic_limits, &checker));
+  const auto to_pregrasp = JointMotion("home -> pre-grasp", q_home, *q_pregrasp, limits, &checker);
+  if (!to_pregrasp) return 1;
+  segments.push_back(*to_pregrasp);
   const auto approach =
       LineMotion("pre-grasp -> grasp", kinematics, X_ET, X_pregrasp, X_grasp, *q_pregrasp, limits, &checker);
   if (!approach) return 1;
@@ -209,7 +211,9 @@ int Run() {
       LineMotion("grasp -> lift", kinematics, X_ET, X_grasp, X_pregrasp, approach->waypoints.back(), limits, &checker);
   if (!lift) return 1;
   segments.push_back(*lift);
-  segments.push_back(JointMotion("lift -> place", lift->waypoints.back(), *q_place, kinematic_limits, &checker));
+  const auto to_place = JointMotion("lift -> place", lift->waypoints.back(), *q_place, limits, &checker);
+  if (!to_place) return 1;
+  segments.push_back(*to_place);
 
   double total = 0.0;
   bool all_free = true;

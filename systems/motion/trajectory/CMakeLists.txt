@@ -4,5 +4,6 @@ target_sources(tracepick PRIVATE
   double_s_profile.cc
   joint_trajectory.cc
   kinematic_limits.cc
+  path_trajectory.cc
   trajectory_planner.cc
   trapezoidal_profile.cc)

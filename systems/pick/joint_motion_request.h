@@ -11,13 +11,20 @@
 namespace tracepick::pick {
 
 /// What the sequencer asks of a TrajectoryBlock: move through `waypoints` (the start is the
-/// block's current reference, so it is not listed), at rest at each. A request is identified by
-/// its sequence number: a new number starts a new motion; 0 means "no request".
+/// block's current reference, so it is not listed). A request is identified by its sequence
+/// number: a new number starts a new motion; 0 means "no request".
+///
+/// By default the motion rests at each waypoint (point-to-point, `profile` and
+/// `synchronization` apply). With `follow_path` the waypoints are a dense path, such as the IK
+/// samples of a Cartesian approach (motion::PlanCartesianLine), followed without stopping
+/// (motion::PathTrajectory, trapezoidal timing along the path); `profile` must then be
+/// trapezoidal.
 struct JointMotionRequest {
   std::uint64_t sequence{0};
   std::vector<Eigen::VectorXd> waypoints;
   motion::ProfileType profile{motion::ProfileType::kTrapezoidal};
   motion::Synchronization synchronization{motion::Synchronization::kTime};
+  bool follow_path{false};
 };
 
 /// What a TrajectoryBlock reports about the last request it saw.

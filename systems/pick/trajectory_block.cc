@@ -56,7 +56,7 @@ TrajectoryBlock::TrajectoryBlock(motion::KinematicLimits limits, const Eigen::Ve
     }
   }
   DeclareAbstractInputPort("request", JointMotionRequest{}, systems::InputPortOptions{false});
-  motion_index_ = DeclareAbstractState(ActiveMotion{JointMotionStatus{}, motion::JointTrajectory(), 0.0, q_initial_});
+  motion_index_ = DeclareAbstractState(ActiveMotion{JointMotionStatus{}, motion::JointTrajectory(), std::nullopt, 0.0, q_initial_});
   DeclareVectorOutputPort("q_ref", n, &TrajectoryBlock::CalcPosition, {time_ticket(), abstract_state_ticket()});
   DeclareVectorOutputPort("v_ref", n, &TrajectoryBlock::CalcVelocity, {time_ticket(), abstract_state_ticket()});
   DeclareAbstractOutputPort("status", &TrajectoryBlock::CalcStatus, {time_ticket(), abstract_state_ticket()});
@@ -79,6 +79,9 @@ std::string TrajectoryBlock::Validate(const JointMotionRequest& request) const {
       }
     }
   }
+  if (request.follow_path && request.profile != motion::ProfileType::kTrapezoidal) {
+    return "a followed path (follow_path) is timed with a trapezoidal profile only";
+  }
   if (request.profile == motion::ProfileType::kJerkLimited && !limits_.has_jerk()) {
     return "a jerk-limited profile was requested but the block has no jerk limits";
   }
@@ -86,8 +89,8 @@ std::string TrajectoryBlock::Validate(const JointMotionRequest& request) const {
 }
 
 Eigen::VectorXd TrajectoryBlock::ReferenceAt(const ActiveMotion& motion, double time) const {
-  if (motion.trajectory.num_joints() == 0) return motion.hold;
-  return motion.trajectory.Evaluate(time - motion.start_time).position;
+  if (!motion.has_motion()) return motion.hold;
+  return motion.StateAt(time).position;
 }
 
 void TrajectoryBlock::Update(const Context& context, State* next) const {
@@ -118,7 +121,13 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
     waypoints.push_back(start);
     waypoints.insert(waypoints.end(), request->waypoints.begin(), request->waypoints.end());
     try {
-      motion.trajectory = motion::PlanPath(waypoints, limits_, request->profile, request->synchronization);
+      if (request->follow_path) {
+        motion.path.emplace(waypoints, limits_);
+        motion.trajectory = motion::JointTrajectory();
+      } else {
+        motion.trajectory = motion::PlanPath(waypoints, limits_, request->profile, request->synchronization);
+        motion.path.reset();
+      }
     } catch (const std::logic_error& e) {
       problem = e.what();
     }
@@ -127,6 +136,7 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
   if (!problem.empty()) {
     motion.hold = start;
     motion.trajectory = motion::JointTrajectory();
+    motion.path.reset();
     motion.status.state = JointMotionStatus::State::kRejected;
     motion.status.message = problem;
     motion.status.duration = 0.0;
@@ -136,7 +146,7 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
   motion.status.state = JointMotionStatus::State::kMoving;
   motion.status.message.clear();
   motion.status.start_time = now;
-  motion.status.duration = motion.trajectory.duration();
+  motion.status.duration = motion.duration();
 }
 
 void TrajectoryBlock::CalcPosition(const Context& context, Eigen::VectorXd* q) const {
@@ -145,10 +155,10 @@ void TrajectoryBlock::CalcPosition(const Context& context, Eigen::VectorXd* q) c
 
 void TrajectoryBlock::CalcVelocity(const Context& context, Eigen::VectorXd* v) const {
   const ActiveMotion& motion = context.get_abstract_state<ActiveMotion>(motion_index_);
-  if (motion.trajectory.num_joints() == 0) {
+  if (!motion.has_motion()) {
     v->setZero();
   } else {
-    *v = motion.trajectory.Evaluate(context.get_time() - motion.start_time).velocity;
+    *v = motion.StateAt(context.get_time()).velocity;
   }
 }
 

@@ -1,10 +1,13 @@
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "tracepick/systems/framework/leaf_system.h"
 #include "tracepick/systems/motion/trajectory/joint_trajectory.h"
 #include "tracepick/systems/motion/trajectory/kinematic_limits.h"
+#include "tracepick/systems/motion/trajectory/path_trajectory.h"
 #include "tracepick/systems/pick/joint_motion_request.h"
 
 namespace tracepick::pick {
@@ -18,7 +21,8 @@ namespace tracepick::pick {
 ///
 /// Every `period` (e.g. 2 ms, the UR's 500 Hz servo rate) it looks at its input; a request
 /// with a new sequence number is planned from the current reference, time-optimally within the
-/// velocity/acceleration (/jerk) limits (systems/motion/trajectory). An invalid request (wrong
+/// velocity/acceleration (/jerk) limits (systems/motion/trajectory), or, with follow_path, timed
+/// along its dense path without stopping (motion::PathTrajectory). An invalid request (wrong
 /// size, NaN, outside the position limits, no waypoints) is rejected with a message and the
 /// reference stays at rest where it is. A request that arrives while a motion is running is
 /// rejected too, and the running motion goes on to its end: stopping it dead would need infinite
@@ -38,13 +42,19 @@ class TrajectoryBlock final : public systems::LeafSystem {
   // The motion being followed (abstract state).
   struct ActiveMotion {
     JointMotionStatus status;            // about the last request seen
-    motion::JointTrajectory trajectory;  // the last accepted motion (empty before the first)
-    double start_time{0.0};              // when `trajectory` started
-    Eigen::VectorXd hold;                // where the reference rests when there is no trajectory
+    // The last accepted motion: a point-to-point `trajectory`, or a followed `path` (neither
+    // before the first).
+    motion::JointTrajectory trajectory;
+    std::optional<motion::PathTrajectory> path;
+    double start_time{0.0};              // when the motion started
+    Eigen::VectorXd hold;                // where the reference rests when there is no motion
 
-    bool RunningAt(double time) const {
-      return trajectory.num_joints() > 0 && time - start_time < trajectory.duration();
+    bool has_motion() const { return path.has_value() || trajectory.num_joints() > 0; }
+    double duration() const { return path ? path->duration() : trajectory.duration(); }
+    motion::JointTrajectory::State StateAt(double time) const {
+      return path ? path->Evaluate(time - start_time) : trajectory.Evaluate(time - start_time);
     }
+    bool RunningAt(double time) const { return has_motion() && time - start_time < duration(); }
   };
 
   void Update(const systems::Context& context, systems::State* next) const;

@@ -73,6 +73,47 @@ TEST(TrajectoryBlockTest, FollowsARequestAndReportsDone) {
   EXPECT_TRUE(h.Eval<JointMotionStatus>("status").done());
 }
 
+TEST(TrajectoryBlockTest, FollowsADensePathWithoutStoppingAtItsSamples) {
+  TrajectoryBlock block(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+  PortHarness h(block);
+  // A quarter circle of radius 1 rad through 50 samples.
+  std::vector<Eigen::VectorXd> arc;
+  for (int k = 1; k <= 50; ++k) {
+    const double a = M_PI / 2 * k / 50.0;
+    arc.push_back(Eigen::Vector2d(std::sin(a), 1.0 - std::cos(a)));
+  }
+  JointMotionRequest request = Request(3, arc);
+  request.follow_path = true;
+  h.Fix("request", request);
+  UpdateAt(&h, 0.0);
+  const JointMotionStatus status = h.Eval<JointMotionStatus>("status");
+  ASSERT_EQ(status.state, State::kMoving) << status.message;
+  // Point to point through the same samples would stop 50 times.
+  request.follow_path = false;
+  TrajectoryBlock stop_and_go(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+  PortHarness h2(stop_and_go);
+  h2.Fix("request", request);
+  UpdateAt(&h2, 0.0);
+  EXPECT_LT(status.duration * 3, h2.Eval<JointMotionStatus>("status").duration);
+  // Midway the reference is on the arc (radius 1 about (0, 1)) and moving.
+  h.SetTime(status.duration / 2);
+  const Eigen::VectorXd q = h.EvalVector("q_ref");
+  EXPECT_NEAR((q - Eigen::Vector2d(0.0, 1.0)).norm(), 1.0, 1e-3);
+  EXPECT_GT(h.EvalVector("v_ref").norm(), 0.1);
+  h.SetTime(status.duration);
+  EXPECT_TRUE(VectorNear(h.EvalVector("q_ref"), arc.back(), 0.0));
+  EXPECT_TRUE(h.Eval<JointMotionStatus>("status").done());
+
+  // Jerk-limited timing is not available along a path.
+  request.sequence = 4;
+  request.follow_path = true;
+  request.profile = motion::ProfileType::kJerkLimited;
+  h.Fix("request", request);
+  UpdateAt(&h, 10.0);
+  EXPECT_EQ(h.Eval<JointMotionStatus>("status").state, State::kRejected);
+  EXPECT_NE(h.Eval<JointMotionStatus>("status").message.find("trapezoidal profile only"), std::string::npos);
+}
+
 TEST(TrajectoryBlockTest, InvalidRequestsAreRejectedAndTheReferenceHolds) {
   TrajectoryBlock block(Limits(2), Eigen::Vector2d(0.3, 0.3), 0.002, Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
   PortHarness h(block);

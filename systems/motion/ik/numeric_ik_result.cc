@@ -12,6 +12,7 @@ const char* to_string(IkStatus status) {
     case IkStatus::kOutsideJointLimits: return "outside joint limits";
     case IkStatus::kMaxIterations: return "max iterations";
     case IkStatus::kTimeout: return "timeout";
+    case IkStatus::kRejected: return "rejected";
   }
   return "?";
 }

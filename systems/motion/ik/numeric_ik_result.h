@@ -16,6 +16,7 @@ enum class IkStatus {
   kOutsideJointLimits,   ///< solutions exist without the joint limits, none was found within them
   kMaxIterations,        ///< the iteration and restart budget ran out (no diagnosis asked for)
   kTimeout,              ///< NumericIkOptions::max_time ran out
+  kRejected,             ///< solved, but refused by a validity filter (e.g. NumericIkBlock's collision check)
 };
 
 /// "solved", "invalid target", ... (short name).

@@ -3,6 +3,7 @@ target_sources(tracepick PRIVATE
   camera_projection.cc
   color_image.cc
   depth_image.cc
+  image_io.cc
   label_image.cc)
 # Dataset I/O, labels, preprocessing, metrics (core library, OpenCV for image files).
 add_subdirectory(dataset)

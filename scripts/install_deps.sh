@@ -26,6 +26,9 @@ PACKAGES=(
   libbullet-dev        # Bullet physics, double precision (bullet-float64.pc) for plants/bullet
   libopencv-dev        # image files (PNG depth/color), image processing for perception/
   libtorch-dev         # libtorch (CPU) for the FCN in perception/fcn
+  libmodbus-dev        # Modbus TCP gripper driver (plants/hardware)
+  libaravis-dev        # GenICam (GigE Vision / USB3 Vision) cameras (plants/hardware)
+  aravis-tools         # arv-fake-gv-camera-0.8: the fake GigE camera the camera tests stream from
   libgtest-dev         # GoogleTest
   libgmock-dev         # GoogleMock
   googletest           # GoogleTest sources / CMake package

@@ -7,8 +7,7 @@ target_sources(tracepick PRIVATE
   collision_checker.cc
   collision_pair.cc
   collision_result.cc
-  robot_link_poses.cc
-  triangle_mesh.cc)
+  robot_link_poses.cc)
 
 # FCL stays out of the public headers (CollisionChecker is a pimpl), so PRIVATE. As a static
 # library tracepick still names fcl as a link dependency in its package: tracepickConfig.cmake

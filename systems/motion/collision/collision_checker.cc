@@ -20,12 +20,34 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "tracepick/systems/motion/collision/triangle_mesh.h"
+#include "tracepick/common/mesh_io.h"
+#include "tracepick/common/triangle_mesh.h"
+
 
 namespace tracepick::motion {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A URDF/object mesh in metres: the file's numbers times `scale` (URDF <mesh scale>; STL files
+// exported in millimetres need 0.001). Errors name the body/shape (`where`) and the file.
+TriangleMesh ReadScaledMesh(const std::string& where, const std::string& path, const Eigen::Vector3d& scale) {
+  const std::string prefix = "CollisionChecker: " + where + ": ";
+  if (path.rfind("package://", 0) == 0) {
+    throw std::runtime_error(prefix + "mesh file '" + path +
+                             "': package:// URIs are not resolved (no ROS here): give a file path");
+  }
+  if (!(scale.array() > 0.0).all() || !scale.allFinite()) {
+    throw std::runtime_error(prefix + "mesh file '" + path + "': scale must be positive and finite");
+  }
+  try {
+    TriangleMesh mesh = ReadMesh(path).Transformed(Eigen::Isometry3d::Identity(), scale);
+    mesh.Validate(path);
+    return mesh;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(prefix + e.what());  // mesh_io's messages start with the file name
+  }
+}
 // Pairs colliding in at least this fraction of the samples are "always in collision".
 constexpr double kAlwaysFraction = 0.95;
 constexpr long kMaxPathChecks = 10'000'000;
@@ -507,23 +529,18 @@ class CollisionChecker::Impl {
         return std::make_shared<fcl::Sphered>(g.radius);
       case GeometryType::kMesh: {
         const std::string path = g.mesh_path.empty() ? g.mesh_filename : g.mesh_path;
-        TriangleMesh mesh;
-        try {
-          mesh = TriangleMesh::FromFile(path, g.mesh_scale);
-        } catch (const std::exception& e) {
-          throw std::runtime_error("CollisionChecker: " + where + ": " + e.what());
-        }
-        std::vector<fcl::Vector3d> vertices(mesh.vertices().begin(), mesh.vertices().end());
+        const TriangleMesh mesh = ReadScaledMesh(where, path, g.mesh_scale);
+        std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
         std::vector<fcl::Triangle> triangles;
-        triangles.reserve(mesh.triangles().size());
-        for (const Eigen::Vector3i& t : mesh.triangles()) triangles.emplace_back(t[0], t[1], t[2]);
+        triangles.reserve(mesh.triangles.size());
+        for (const Eigen::Vector3i& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
         auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
         model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
         model->addSubModel(vertices, triangles);
         model->endModel();
         Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = Eigen::Vector3d::Constant(-kInf);
         double reach = 0.0;
-        for (const Eigen::Vector3d& v : mesh.vertices()) {
+        for (const Eigen::Vector3d& v : mesh.vertices) {
           lo = lo.cwiseMin(v);
           hi = hi.cwiseMax(v);
           reach = std::max(reach, v.norm());

@@ -1,6 +1,6 @@
 # Collision checking: tree FK, meshes, allowed-collision matrix, configuration and path queries.
 tracepick_add_test(robot_link_poses_test robot_link_poses_test.cc)
-tracepick_add_test(triangle_mesh_test triangle_mesh_test.cc)
+tracepick_add_test(collision_mesh_test collision_mesh_test.cc)
 tracepick_add_test(allowed_collision_matrix_test allowed_collision_matrix_test.cc)
 tracepick_add_test(collision_checker_test collision_checker_test.cc)
 tracepick_add_test(path_check_test path_check_test.cc)

@@ -253,7 +253,7 @@ TEST(CollisionCheckerTest, MeshObjectsCollideLikeTheirShape) {
   links[0].collisions.push_back(Shape{"shell", Eigen::Isometry3d::Identity(), Geometry::Mesh("/nonexistent/base.stl")});
   const RobotModel model("meshy", links, {});
   TRACEPICK_EXPECT_THROWS_MESSAGE(CollisionChecker{model}, std::runtime_error,
-                                  "link 'base': shape 'shell': mesh file '/nonexistent/base.stl': cannot be opened");
+                                  "link 'base': shape 'shell': /nonexistent/base.stl: cannot open mesh file");
 }
 
 TEST(CollisionCheckerTest, SamplingPassFindsNeverAndAlwaysPairs) {
@@ -356,7 +356,7 @@ TEST(CollisionCheckerTest, BadInputGivesClearErrors) {
                                   "not a rotation matrix");
   TRACEPICK_EXPECT_THROWS_MESSAGE(checker.AddEnvironmentObject("blob", Geometry::Mesh(::testing::TempDir() + "no_such.stl"),
                                                                Translation(0, 0, 0)),
-                                  std::runtime_error, "environment object 'blob': shape '#0': mesh file");
+                                  std::runtime_error, "environment object 'blob': shape '#0': ");
   TRACEPICK_EXPECT_THROWS_MESSAGE(checker.AddBin("bin", Translation(0, 0, 0), Eigen::Vector3d(0.4, 0.5, 0.0), 0.01),
                                   std::logic_error, "bin 'bin': inner size and wall thickness must be positive and finite, got inner size 0.4 0.5 0");
   TRACEPICK_EXPECT_THROWS_MESSAGE(checker.AddBin("bin", Translation(0, 0, 0), Eigen::Vector3d(0.4, 0.5, 0.2), -0.01),

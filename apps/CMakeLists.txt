@@ -9,12 +9,17 @@ add_library(tracepick_cli_lib STATIC
   tracepick/command_util.cc
   tracepick/demo_command.cc
   tracepick/diagram_command.cc
+  tracepick/evaluate_command.cc
   tracepick/graphviz_render.cc
   tracepick/progress_bar.cc
   tracepick/statistics.cc
+  tracepick/train_command.cc
   tracepick/version.cc)
 target_link_libraries(tracepick_cli_lib
   PUBLIC tracepick tracepick_servo_example CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+# train / evaluate: the FCN library, and OpenCV for the loss plot and overlay PNGs.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_link_libraries(tracepick_cli_lib PUBLIC tracepick_fcn PRIVATE ${OpenCV_LIBS})
 target_compile_definitions(tracepick_cli_lib PRIVATE
   TRACEPICK_VERSION="${PROJECT_VERSION}"
   TRACEPICK_BUILD_TYPE="$<IF:$<CONFIG:>,unknown,$<CONFIG>>")

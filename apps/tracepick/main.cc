@@ -13,10 +13,15 @@
 
 #include "tracepick/apps/tracepick/demo_command.h"
 #include "tracepick/apps/tracepick/diagram_command.h"
+#include "tracepick/apps/tracepick/evaluate_command.h"
 #include "tracepick/apps/tracepick/progress_bar.h"
+#include "tracepick/apps/tracepick/train_command.h"
 #include "tracepick/apps/tracepick/version.h"
+#include "tracepick/perception/fcn/torch_runtime.h"
 
 int main(int argc, char** argv) {
+  // First, before libtorch allocates: keep its buffers on the heap (DESIGN.md, ~6x faster).
+  tracepick::perception::TuneMallocForLibtorch();
   using namespace tracepick::apps;
   CLI::App app{"tracepick: operator-guided robot bin picking, built like Drake's systems framework.", "tracepick"};
   app.set_version_flag("--version", VersionText(), "Print the version and exit");
@@ -27,6 +32,10 @@ int main(int argc, char** argv) {
   CLI::App* demo = AddDemoCommand(&app, &demo_options);
   DiagramOptions diagram_options;
   CLI::App* diagram = AddDiagramCommand(&app, &diagram_options);
+  TrainOptions train_options;
+  CLI::App* train = AddTrainCommand(&app, &train_options);
+  EvaluateOptions evaluate_options;
+  CLI::App* evaluate = AddEvaluateCommand(&app, &evaluate_options);
   AddVersionCommand(&app);
 
   // The top level takes no option values, so the first word that is not an option names the
@@ -66,6 +75,14 @@ int main(int argc, char** argv) {
     if (diagram->parsed()) {
       command = "tracepick diagram";
       return RunDiagram(diagram_options, std::cout);
+    }
+    if (train->parsed()) {
+      command = "tracepick train";
+      return RunTrain(train_options, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
+    }
+    if (evaluate->parsed()) {
+      command = "tracepick evaluate";
+      return RunEvaluate(evaluate_options, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
     }
     return 0;  // `version` ran in its callback
   } catch (const std::exception& e) {

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace tracepick::apps {
+
+struct EvaluateOptions {
+  std::string data;           ///< dataset root
+  std::string suction_model;  ///< model file (fcn_model_file.h); empty = not evaluated
+  std::string grasp_model;
+  std::string out{"out/evaluate/evaluation.json"};
+  int overlays{20};           ///< overlay PNGs per task (0 = none)
+  int threads{2};
+};
+
+/// Adds `evaluate`: scores trained models on a LabelMe dataset with the thesis criterion
+/// (suction: the best pixel inside a labelled disc, table 5.1) and GG-CNN's (grasp: angle
+/// within 30 deg and rectangle IoU > 0.25; position-only: centre inside a labelled rectangle).
+/// Writes FILE.json ({"samples", "suction_success_rate", "grasp_success_rate",
+/// "grasp_position_success_rate", "per_part": {part: {"samples", "suction_success_rate",
+/// "grasp_success_rate", ...}}}) and overlay PNGs in FILE's folder (overlays/).
+CLI::App* AddEvaluateCommand(CLI::App* parent, EvaluateOptions* options);
+
+/// Runs it: the per-part table to `out`, progress to `err`. Returns 0; throws std::exception on
+/// runtime errors (no model given, bad model or data files, unwritable output).
+int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err, bool err_is_terminal);
+
+}  // namespace tracepick::apps

@@ -1,0 +1,71 @@
+// Bullet plant benchmarks: one physics step of the full cell (UR10 + gripper + bin + N settled
+// parts from the default catalogue), and one plant control period (servo + 2 physics steps).
+// real_time_factor = simulated seconds per wall-clock second.
+#include <map>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "tracepick/plants/bullet/bullet_plant.h"
+#include "tracepick/plants/bullet/cell_world.h"
+#include "tracepick/plants/bullet/scene_generator.h"
+#include "tracepick/plants/parts/part_catalogue.h"
+#include "tracepick/systems/framework/context.h"
+
+namespace {
+
+using namespace tracepick;
+
+// Settled scenes are generated once per part count (the drop takes seconds).
+const bullet::Scene& SettledScene(int num_parts) {
+  static std::map<int, bullet::Scene> scenes;
+  auto it = scenes.find(num_parts);
+  if (it == scenes.end()) {
+    bullet::BinSceneOptions options;
+    options.num_parts = num_parts;
+    options.seed = 7;
+    it = scenes.emplace(num_parts, bullet::GenerateBinScene(parts::PartCatalogue::LoadDefault(), options)).first;
+  }
+  return it->second;
+}
+
+// range(1) = 1: the parts have rested 3 s first, so the settled ones sleep (as in a plant that has
+// run a while); 0: measured right after the scene was loaded, every part awake.
+void BM_PhysicsStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  bullet::CellWorld world({}, SettledScene(n).parts);
+  const int warm = state.range(1) ? 1500 : 100;
+  for (int i = 0; i < warm; ++i) world.StepControlPeriod();  // the servo targets stay set
+  const Eigen::VectorXd x = world.GetState();
+  int sleeping = 0;
+  for (int i = 0; i < n; ++i) sleeping += x[x.size() - 20 * (n - i) + 18] == 2.0;  // ISLAND_SLEEPING
+  state.counters["sleeping_parts"] = sleeping;
+  for (auto _ : state) world.StepPhysics();
+  state.counters["real_time_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * world.config().time_step, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PhysicsStep)->Args({0, 0})->Args({5, 0})->Args({20, 0})->Args({20, 1})->Unit(benchmark::kMicrosecond);
+
+void BM_PlantControlPeriod(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  bullet::SimCameraOptions camera;
+  camera.noise.enabled = false;
+  const bullet::BulletPlant plant({}, SettledScene(n), camera);
+  auto context = plant.CreateDefaultContext();
+  plant.GetInputPort(plants::port_names::kJointPositionCommand).FixValue(context.get(), Eigen::VectorXd(plant.config().initial_q));
+  plant.GetInputPort(plants::port_names::kGripperCommand).FixValue(context.get(), plants::GripperCommand{});
+  const systems::Event& update = plant.events().front();
+  systems::DiscreteValues next = context->get_state().discrete;
+  for (auto _ : state) {
+    const systems::EventStatus status = plant.RunDiscreteUpdate(update, *context, &next);
+    if (!status.succeeded()) state.SkipWithError(status.message().c_str());
+    context->SetDiscreteState(0, next.value(0));
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * plant.config().servo.control_period, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PlantControlPeriod)->Arg(20)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

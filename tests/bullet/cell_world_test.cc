@@ -1,0 +1,146 @@
+#include "tracepick/plants/bullet/cell_world.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "test_parts.h"
+#include "tracepick/systems/framework/testing/expect_throws.h"
+
+namespace tracepick::bullet {
+namespace {
+
+using plants::ArmVector;
+using testing::MakeBoxPart;
+
+void RunFor(CellWorld* world, double seconds) {
+  const int n = static_cast<int>(std::lround(seconds / world->config().servo.control_period));
+  for (int i = 0; i < n; ++i) world->StepControlPeriod();
+}
+
+TEST(CellWorldTest, ABoxDroppedOnTheTableRestsAtItsTrueHeight) {
+  const Eigen::Vector3d size(0.10, 0.06, 0.04);
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  X_WP.translation() = Eigen::Vector3d(0.1, 0.7, size.z() / 2 + 0.01);  // 10 mm above the table
+  CellWorld world({}, {PartInstance{1, MakeBoxPart(size, 0.3), X_WP}});
+  RunFor(&world, 1.0);
+  const Eigen::Isometry3d X = world.CalcPartPose(0);
+  EXPECT_NEAR(X.translation().z(), size.z() / 2, 1e-3);
+  EXPECT_NEAR(X.translation().x(), 0.1, 1e-3);  // it fell straight down
+  EXPECT_GT(X.linear()(2, 2), 0.9999);          // and stays flat
+  EXPECT_LT(world.CalcPartVelocity(0).norm(), 1e-3);
+}
+
+TEST(CellWorldTest, TheArmHoldsAPoseUnderGravityWithin1mmAtTheTcp) {
+  CellWorld world;
+  // Home, and the arm stretched out horizontally (the largest gravity torques).
+  ArmVector stretched;
+  stretched << 0.3, 0.0, 0.0, -M_PI / 2, -M_PI / 2, 0.0;
+  for (const ArmVector& q : {world.config().initial_q, stretched}) {
+    world.SetArmPositions(q);
+    const Eigen::Vector3d p0 = world.CalcFramePose("tcp").translation();
+    double worst = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      world.StepControlPeriod();
+      worst = std::max(worst, (world.CalcFramePose("tcp").translation() - p0).norm());
+    }
+    EXPECT_LT(worst, 1e-3) << "q = " << q.transpose();
+  }
+}
+
+TEST(CellWorldTest, TracksAJointStepWithinTheVelocityLimits) {
+  CellWorld world;
+  ArmVector target = world.config().initial_q;
+  target[0] += 0.5;
+  target[2] -= 0.3;
+  target[4] += 0.4;
+  world.SetArmCommand(target);
+  const ArmVector vmax = world.velocity_limits();
+  double worst_ratio = 0.0;
+  for (int i = 0; i < 1000; ++i) {  // 2 s
+    world.StepControlPeriod();
+    worst_ratio = std::max(worst_ratio, (world.joint_velocities().cwiseAbs().cwiseQuotient(vmax)).maxCoeff());
+  }
+  EXPECT_LT((world.joint_positions() - target).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LE(worst_ratio, 1.01);
+  EXPECT_GT(worst_ratio, 0.5);  // the step was big enough to run near the limit
+}
+
+TEST(CellWorldTest, ClampsPositionCommandsIntoTheLimitsAndRejectsNaN) {
+  CellWorld world;
+  ArmVector q = world.config().initial_q;
+  q[0] = 6.2;
+  world.SetArmPositions(q);
+  q[0] = 7.5;  // beyond +2 pi
+  world.SetArmCommand(q);
+  RunFor(&world, 0.3);
+  EXPECT_LE(world.joint_positions()[0], 2 * M_PI + 1e-3);
+  EXPECT_GT(world.joint_positions()[0], 2 * M_PI - 1e-2);
+
+  q[3] = std::numeric_limits<double>::quiet_NaN();
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetArmCommand(q), std::invalid_argument, "'wrist_1_joint') is nan");
+  ArmVector v = ArmVector::Zero();
+  v[1] = std::numeric_limits<double>::infinity();
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetArmCommand(world.config().initial_q, v), std::invalid_argument,
+                                  "velocity command 1 ('shoulder_lift_joint') is inf");
+}
+
+TEST(CellWorldTest, StateRoundTripsExactlyAndSteppingIsDeterministic) {
+  auto make = [] {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(0.75, 0.02, 0.15);
+    return std::make_unique<CellWorld>(CellConfig{}, std::vector<PartInstance>{PartInstance{7, MakeBoxPart({0.05, 0.04, 0.03}, 0.2), X}});
+  };
+  auto a = make(), b = make();
+  ArmVector target = a->config().initial_q;
+  target[1] += 0.2;
+  a->SetArmCommand(target);
+  b->SetArmCommand(target);
+  for (int i = 0; i < 100; ++i) {
+    a->StepControlPeriod();
+    b->StepControlPeriod();
+  }
+  const Eigen::VectorXd xa = a->GetState(), xb = b->GetState();
+  ASSERT_EQ(xa.size(), xb.size());
+  EXPECT_EQ(std::memcmp(xa.data(), xb.data(), sizeof(double) * xa.size()), 0);
+  auto c = make();
+  c->SetState(xa);
+  const Eigen::VectorXd xc = c->GetState();
+  EXPECT_EQ(std::memcmp(xa.data(), xc.data(), sizeof(double) * xa.size()), 0);
+  EXPECT_GT(xa[0], 0.19);  // time advanced
+
+  Eigen::VectorXd bad = xa;
+  bad[5] = std::numeric_limits<double>::quiet_NaN();
+  TRACEPICK_EXPECT_THROWS_MESSAGE(c->SetState(bad), std::invalid_argument, "value 5 is nan");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(c->SetState(Eigen::VectorXd::Zero(3)), std::invalid_argument, "state has 3 values");
+}
+
+TEST(CellWorldTest, AnExplodingPartFailsTheStepNamingIt) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.0, 0.7, 0.5);
+  CellWorld world({}, {PartInstance{3, MakeBoxPart({0.05, 0.05, 0.05}, 0.2, 0.5, "brick"), X}});
+  Eigen::VectorXd x = world.GetState();
+  x[x.size() - 8] = 1e4;  // linear velocity x of the part: far beyond any physical speed
+  world.SetState(x);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.StepControlPeriod(), std::runtime_error, "part 3 ('brick') speed");
+}
+
+TEST(CellWorldTest, RejectsBadParts) {
+  CellWorld world;
+  auto box = MakeBoxPart({0.05, 0.05, 0.05}, 0.2);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.AddPart(PartInstance{0, box, Eigen::Isometry3d::Identity()}), std::invalid_argument,
+                                  "part id 0 ('box') must be >= 1");
+  world.AddPart(PartInstance{1, box, Eigen::Isometry3d(Eigen::Translation3d(0, 0.7, 0.1))});
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.AddPart(PartInstance{1, box, Eigen::Isometry3d::Identity()}), std::invalid_argument,
+                                  "part id 1 is used twice");
+  parts::PartType massless = *box;
+  massless.mass = 0.0;
+  EXPECT_THROW(world.AddPart(PartInstance{2, std::make_shared<const parts::PartType>(massless), Eigen::Isometry3d::Identity()}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tracepick::bullet

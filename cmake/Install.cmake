@@ -23,6 +23,25 @@ install(TARGETS ${_tracepick_install_targets}
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
   INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 
+# Optional component libraries (tracepick::bullet, tracepick::fcn, tracepick::hardware), each in
+# its own export set, so a consumer needs Bullet, libtorch or libmodbus/Aravis only when it asks
+# for that component.
+set(TRACEPICK_COMPONENT_LIBRARIES)
+foreach(_comp IN ITEMS bullet fcn hardware)
+  if(TARGET tracepick_${_comp})
+    set_target_properties(tracepick_${_comp} PROPERTIES EXPORT_NAME ${_comp})
+    install(TARGETS tracepick_${_comp}
+      EXPORT tracepick_${_comp}Targets
+      ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+      LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+      INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+    install(EXPORT tracepick_${_comp}Targets
+      NAMESPACE tracepick::
+      DESTINATION "${TRACEPICK_INSTALL_CMAKEDIR}")
+    list(APPEND TRACEPICK_COMPONENT_LIBRARIES ${_comp})
+  endif()
+endforeach()
+
 # -------------------------------------------------------------------- headers
 # Every *.h under these source folders (those that exist), with its folder layout, goes to
 # include/tracepick/<folder>/..., matching the "tracepick/<folder>/<file>.h" includes.
@@ -42,8 +61,9 @@ foreach(_dir IN LISTS TRACEPICK_PUBLIC_HEADER_DIRS)
     RELATIVE "${PROJECT_SOURCE_DIR}"
     "${PROJECT_SOURCE_DIR}/${_dir}/*.h")
   foreach(_header IN LISTS _headers)
-    # Skip test-only code and anything inside a build folder or hidden folder.
-    if(_header MATCHES "(^|/)(test|tests|build[^/]*|\\.[^/]*)/")
+    # Skip test-only code, anything inside a build folder or hidden folder, and private *_impl.h
+    # headers (they include third-party headers such as torch that users need not have).
+    if(_header MATCHES "(^|/)(test|tests|build[^/]*|\\.[^/]*)/" OR _header MATCHES "_impl\\.h$")
       continue()
     endif()
     if(IS_ABSOLUTE "${_header}" OR _header MATCHES "^\\.\\./")

@@ -41,3 +41,4 @@ cmake --build "$WORK_DIR/build" -j2
 
 echo "[consumer] running"
 "$WORK_DIR/build/consumer"
+"$WORK_DIR/build/plant_consumer"

@@ -6,7 +6,9 @@ find_package(yaml-cpp REQUIRED)
 # Everything but main(), as a library so tests/apps can unit-test the pieces (progress bar,
 # statistics) and later subcommands can reuse them.
 add_library(tracepick_cli_lib STATIC
+  tracepick/calibrate_command.cc
   tracepick/command_util.cc
+  tracepick/dataset_command.cc
   tracepick/demo_command.cc
   tracepick/diagram_command.cc
   tracepick/evaluate_command.cc

@@ -24,7 +24,7 @@ PACKAGES=(
   libfcl-dev libccd-dev  # FCL collision checking (systems/motion/collision)
   libompl-dev          # OMPL sampling planners, fallback when a straight joint path collides
   libbullet-dev        # Bullet physics, double precision (bullet-float64.pc) for plants/bullet
-  libopencv-dev        # image files (PNG depth/color), image processing for perception/
+  libopencv-dev        # image files (PNG depth/color), image processing, calibration (+ contrib: aruco)
   libtorch-dev         # libtorch (CPU) for the FCN in perception/fcn
   libmodbus-dev        # Modbus TCP gripper driver (plants/hardware)
   libaravis-dev        # GenICam (GigE Vision / USB3 Vision) cameras (plants/hardware)

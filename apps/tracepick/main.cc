@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tracepick/apps/tracepick/calibrate_command.h"
+#include "tracepick/apps/tracepick/dataset_command.h"
 #include "tracepick/apps/tracepick/demo_command.h"
 #include "tracepick/apps/tracepick/diagram_command.h"
 #include "tracepick/apps/tracepick/evaluate_command.h"
@@ -32,10 +34,14 @@ int main(int argc, char** argv) {
   CLI::App* demo = AddDemoCommand(&app, &demo_options);
   DiagramOptions diagram_options;
   CLI::App* diagram = AddDiagramCommand(&app, &diagram_options);
+  ToyDatasetOptions toy_dataset_options;
+  CLI::App* toy_dataset = AddDatasetCommand(&app, &toy_dataset_options);
   TrainOptions train_options;
   CLI::App* train = AddTrainCommand(&app, &train_options);
   EvaluateOptions evaluate_options;
   CLI::App* evaluate = AddEvaluateCommand(&app, &evaluate_options);
+  CalibrateOptions calibrate_options;
+  CLI::App* calibrate = AddCalibrateCommand(&app, &calibrate_options);
   AddVersionCommand(&app);
 
   // The top level takes no option values, so the first word that is not an option names the
@@ -76,6 +82,10 @@ int main(int argc, char** argv) {
       command = "tracepick diagram";
       return RunDiagram(diagram_options, std::cout);
     }
+    if (toy_dataset->parsed()) {
+      command = "tracepick dataset toy";
+      return RunToyDataset(toy_dataset_options, std::cout);
+    }
     if (train->parsed()) {
       command = "tracepick train";
       return RunTrain(train_options, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
@@ -83,6 +93,10 @@ int main(int argc, char** argv) {
     if (evaluate->parsed()) {
       command = "tracepick evaluate";
       return RunEvaluate(evaluate_options, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
+    }
+    if (calibrate->parsed()) {
+      command = "tracepick calibrate";
+      return RunCalibrate(*calibrate, calibrate_options, std::cout);
     }
     return 0;  // `version` ran in its callback
   } catch (const std::exception& e) {

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -198,6 +199,55 @@ TEST_F(CliTest, DemoResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(logs[i], logs[0]);
   }
   EXPECT_EQ(std::count(trials[0].begin(), trials[0].end(), '\n'), 24);
+}
+
+TEST_F(CliTest, DatasetToyWritesTheThesisLayoutDeterministically) {
+  const Outcome run = Tracepick({"dataset", "toy", "--out", (dir_ / "a").string(), "--frames-per-part", "2"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("wrote 4 frames"), std::string::npos) << run.out;
+  for (const char* part : {"box", "cylinder"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "a" / part / "rec_00" / "Label" / "0000_image.json")) << part;
+    EXPECT_TRUE(fs::exists(dir_ / "a" / part / "rec_00" / "Depth" / "0000_depth.png")) << part;
+  }
+  ASSERT_EQ(Tracepick({"dataset", "toy", "--out", (dir_ / "b").string(), "--frames-per-part", "2"}).exit_code, 0);
+  EXPECT_EQ(ReadFile(dir_ / "a" / "box" / "rec_00" / "Depth" / "0001_depth.png"),
+            ReadFile(dir_ / "b" / "box" / "rec_00" / "Depth" / "0001_depth.png"));
+  EXPECT_EQ(Tracepick({"dataset", "toy", "--out", (dir_ / "c").string(), "--holes", "2"}).exit_code, 2);
+  EXPECT_EQ(Tracepick({"dataset", "toy"}).exit_code, 2);  // --out is required
+}
+
+TEST_F(CliTest, CalibrateTracepenRecoversAKnownTransform) {
+  // Points in the tracker frame P and the same points in R = X_RP * p, X_RP a 30 deg yaw + offset.
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const double points[5][3] = {{0.1, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.0, 0.0, 0.3}, {0.2, 0.1, 0.05}, {-0.1, 0.3, 0.2}};
+  std::ofstream csv(dir_ / "pairs.csv");
+  csv << "p_x,p_y,p_z,r_x,r_y,r_z\n";
+  for (const auto& p : points) {
+    csv << p[0] << "," << p[1] << "," << p[2] << "," << c * p[0] - s * p[1] + 0.5 << "," << s * p[0] + c * p[1] - 0.2
+        << "," << p[2] + 0.8 << "\n";
+  }
+  csv.close();
+  for (const char* method : {"lstsq", "three-point"}) {
+    const fs::path out = dir_ / (std::string(method) + ".json");
+    const Outcome run = Tracepick({"calibrate", "tracepen", "--pairs", (dir_ / "pairs.csv").string(), "--method",
+                                   method, "--out", out.string()});
+    ASSERT_EQ(run.exit_code, 0) << method << ": " << run.err;
+    const Json json = Json::parse(ReadFile(out));
+    EXPECT_EQ(json["method"], method);
+    EXPECT_LT(json["rms_m"].get<double>(), 1e-6) << method;
+    EXPECT_EQ(json["residuals_m"].size(), 5u) << method;
+    EXPECT_NEAR(json["X_RP"][0][0].get<double>(), c, 1e-6) << method;
+    EXPECT_NEAR(json["X_RP"][1][0].get<double>(), s, 1e-6) << method;
+    EXPECT_NEAR(json["X_RP"][0][3].get<double>(), 0.5, 1e-6) << method;
+    EXPECT_NEAR(json["X_RP"][2][3].get<double>(), 0.8, 1e-6) << method;
+  }
+  // Two pairs cannot define a frame: a runtime error naming the problem.
+  std::ofstream(dir_ / "two.csv") << "p_x,p_y,p_z,r_x,r_y,r_z\n0,0,0,0,0,0\n1,0,0,1,0,0\n";
+  const Outcome bad = Tracepick({"calibrate", "tracepen", "--pairs", (dir_ / "two.csv").string(), "--method", "lstsq",
+                                 "--out", (dir_ / "bad.json").string()});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_FALSE(bad.err.empty());
+  EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
 }
 
 TEST_F(CliTest, DiagramWritesDotAndSvg) {

@@ -1,0 +1,2 @@
+tracepick_add_test(rigid_registration_test rigid_registration_test.cc)
+tracepick_add_test(hand_eye_test hand_eye_test.cc)

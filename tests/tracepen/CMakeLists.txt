@@ -1,0 +1,3 @@
+tracepick_add_test(simulated_operator_test simulated_operator_test.cc)
+tracepick_add_test(pen_sources_test pen_sources_test.cc)
+tracepick_add_test(calibration_chain_test calibration_chain_test.cc)

@@ -15,3 +15,12 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fcn_benchmarks.cc" AND TARGET tracepick_f
   add_executable(fcn_benchmarks fcn_benchmarks.cc)
   target_link_libraries(fcn_benchmarks PRIVATE tracepick_fcn benchmark::benchmark)
 endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hardware_benchmarks.cc" AND TARGET tracepick_hardware)
+  # The loopback controller peers of tests/hardware are compiled in (they are test code, not in
+  # the library), so the benchmark does not depend on the tests being configured.
+  set(_hw_peers ${PROJECT_SOURCE_DIR}/tests/hardware)
+  add_executable(hardware_benchmarks hardware_benchmarks.cc ${_hw_peers}/rtde_test_server.cc
+                 ${_hw_peers}/script_recorder.cc ${_hw_peers}/ur_test_robot.cc)
+  target_include_directories(hardware_benchmarks PRIVATE ${_hw_peers})
+  target_link_libraries(hardware_benchmarks PRIVATE tracepick_hardware benchmark::benchmark)
+endif()

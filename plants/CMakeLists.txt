@@ -6,3 +6,4 @@ add_subdirectory(parts)
 add_subdirectory(rendering)
 # The Bullet plant is its own library, tracepick::bullet (links Bullet double precision).
 add_subdirectory(bullet)
+add_subdirectory(hardware)

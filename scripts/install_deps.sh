@@ -28,6 +28,7 @@ PACKAGES=(
   libtorch-dev         # libtorch (CPU) for the FCN in perception/fcn
   libmodbus-dev        # Modbus TCP gripper driver (plants/hardware)
   libaravis-dev        # GenICam (GigE Vision / USB3 Vision) cameras (plants/hardware)
+  libusb-1.0-0-dev libxml2-dev zlib1g-dev  # aravis-0.8.pc's Requires.private (pkg-config fails without)
   aravis-tools         # arv-fake-gv-camera-0.8: the fake GigE camera the camera tests stream from
   libgtest-dev         # GoogleTest
   libgmock-dev         # GoogleMock

@@ -7,7 +7,8 @@ find_package(tracepick REQUIRED)
 add_executable(consumer main.cc)
 target_link_libraries(consumer PRIVATE tracepick::tracepick)
 
-# A component: the Bullet plant (brings its own dependency, Bullet in double precision).
-find_package(tracepick REQUIRED COMPONENTS bullet)
+# Components: the Bullet plant (brings its own dependency, Bullet in double precision) and the
+# hardware plant (libmodbus, Aravis).
+find_package(tracepick REQUIRED COMPONENTS bullet hardware)
 add_executable(plant_consumer plant_consumer.cc)
-target_link_libraries(plant_consumer PRIVATE tracepick::bullet)
+target_link_libraries(plant_consumer PRIVATE tracepick::bullet tracepick::hardware)

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "tracepick/plants/bullet/bullet_plant.h"
+#include "tracepick/plants/hardware/cell_config_yaml.h"
 #include "tracepick/plants/plant_ports.h"
 
 int main() {
@@ -20,6 +21,14 @@ int main() {
       return 1;
     }
     std::cout << "plant_consumer: joint_position = " << q.transpose() << "\n";
+    // The hardware component: a cell config without a robot host is refused with a message.
+    try {
+      (void)tracepick::hardware::ParseCellConfig("robot: {rtde_port: 30004}\n");
+      std::cerr << "plant_consumer: a cell config without robot.host was accepted\n";
+      return 1;
+    } catch (const std::exception& e) {
+      std::cout << "plant_consumer: hardware config check: " << e.what() << "\n";
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "plant_consumer: " << e.what() << "\n";

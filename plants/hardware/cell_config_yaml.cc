@@ -1,0 +1,243 @@
+#include "tracepick/plants/hardware/cell_config_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "tracepick/plants/hardware/depth_replay.h"
+#include "tracepick/systems/motion/kinematics/joint_limits.h"
+#include "tracepick/systems/motion/kinematics/kinematic_chain.h"
+#include "tracepick/systems/motion/kinematics/robot_model.h"
+#include "tracepick/systems/motion/kinematics/models_directory.h"
+
+namespace tracepick::hardware {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw std::invalid_argument(source_ + ": " + key + ": " + what);
+  }
+  // Rejects unknown keys (a typo would otherwise silently keep a default, on a real arm).
+  void Keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) const {
+    if (!n) return;
+    if (!n.IsMap()) Fail(where, "must be a mapping");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Fail(where.empty() ? k : where + "." + k, "unknown key (known: " + list + ")");
+      }
+    }
+  }
+  template <typename T>
+  void Get(const YAML::Node& n, const char* key, const std::string& where, T* out) const {
+    if (!n || !n[key]) return;
+    try {
+      *out = n[key].as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(where + "." + key, "cannot read '" + YAML::Dump(n[key]) + "'");
+    }
+  }
+  void Positive(double v, const std::string& key) const {
+    if (!(v > 0)) Fail(key, std::to_string(v) + " must be > 0");
+  }
+
+ private:
+  std::string source_;
+};
+
+Eigen::Vector3d Vec3(const Reader& r, const YAML::Node& n, const std::string& key) {
+  std::vector<double> v;
+  try {
+    v = n.as<std::vector<double>>();
+  } catch (const YAML::Exception&) {
+    r.Fail(key, "expected [x, y, z]");
+  }
+  if (v.size() != 3) r.Fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& source, const std::string& base_dir) {
+  Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  CellHardwareConfig c;
+  r.Keys(root, "", {"control_period", "camera_period", "urdf", "robot", "gripper", "camera"});
+  r.Get(root, "control_period", "cell", &c.plant.control_period);
+  r.Positive(c.plant.control_period, "control_period");
+  r.Get(root, "camera_period", "cell", &c.plant.camera_period);
+  r.Get(root, "urdf", "cell", &c.plant.urdf_path);
+  c.robot.control_period = c.plant.control_period;
+
+  const YAML::Node robot = root["robot"];
+  if (!robot) r.Fail("robot", "missing (a cell needs a robot: host at least)");
+  r.Keys(robot, "robot",
+         {"host", "rtde_port", "secondary_port", "joint_limits", "missed_state_cycles", "command_timeout",
+          "stop_deceleration", "lookahead_time", "servo_gain", "workspace", "background_cycle", "state_wait",
+          "double_register_base", "sequence_register"});
+  // Required: the driver's default (127.0.0.1) must never stand in for a forgotten robot address.
+  if (!robot["host"]) r.Fail("robot.host", "missing (the robot controller's address)");
+  r.Get(robot, "host", "robot", &c.robot.host);
+  if (c.robot.host.empty()) r.Fail("robot.host", "is empty");
+  r.Get(robot, "rtde_port", "robot", &c.robot.rtde_port);
+  r.Get(robot, "secondary_port", "robot", &c.secondary_port);
+  r.Get(robot, "joint_limits", "robot", &c.joint_limits);
+  r.Get(robot, "missed_state_cycles", "robot", &c.robot.missed_state_cycles);
+  r.Get(robot, "command_timeout", "robot", &c.robot.command_timeout);
+  r.Positive(c.robot.command_timeout, "robot.command_timeout");
+  r.Get(robot, "stop_deceleration", "robot", &c.robot.script.stop_deceleration);
+  r.Get(robot, "lookahead_time", "robot", &c.robot.script.lookahead_time);
+  r.Get(robot, "servo_gain", "robot", &c.robot.script.gain);
+  r.Get(robot, "double_register_base", "robot", &c.robot.script.double_register_base);
+  r.Get(robot, "sequence_register", "robot", &c.robot.script.sequence_register);
+  r.Get(robot, "background_cycle", "robot", &c.plant.robot_cycles_itself);
+  c.robot.state_wait = c.plant.robot_cycles_itself ? 0.0 : c.plant.control_period;
+  r.Get(robot, "state_wait", "robot", &c.robot.state_wait);
+  try {
+    const std::vector<std::string> sets = motion::JointLimits::NamedSetNames();
+    if (std::find(sets.begin(), sets.end(), c.joint_limits) == sets.end()) {
+      std::string list;
+      for (const auto& s : sets) list += (list.empty() ? "" : ", ") + s;
+      r.Fail("robot.joint_limits", "unknown set '" + c.joint_limits + "' (known: " + list + ")");
+    }
+    RobotLimits limits = RobotLimits::FromJointLimits(motion::JointLimits::Named(c.joint_limits));
+    limits.workspace_min = c.robot.limits.workspace_min;
+    limits.workspace_max = c.robot.limits.workspace_max;
+    c.robot.limits = limits;
+  } catch (const std::invalid_argument&) {
+    throw;
+  }
+  if (const YAML::Node ws = robot["workspace"]) {
+    r.Keys(ws, "robot.workspace", {"min", "max"});
+    if (ws["min"]) c.robot.limits.workspace_min = Vec3(r, ws["min"], "robot.workspace.min");
+    if (ws["max"]) c.robot.limits.workspace_max = Vec3(r, ws["max"], "robot.workspace.max");
+  }
+  try {
+    c.robot.limits.Validate();
+    ServoScriptOptions script = c.robot.script;
+    script.control_period = c.plant.control_period;
+    GenerateServoScript(script);  // register numbers, lookahead, gain, deceleration in range
+  } catch (const std::invalid_argument& e) {
+    r.Fail("robot", e.what());
+  }
+
+  if (const YAML::Node g = root["gripper"]) {
+    r.Keys(g, "gripper", {"host", "port", "slave_id", "timeout", "goal", "status", "sealed_on", "sealed_off"});
+    ModbusGripperConfig gc;
+    r.Get(g, "host", "gripper", &gc.host);
+    r.Get(g, "port", "gripper", &gc.port);
+    r.Get(g, "slave_id", "gripper", &gc.slave_id);
+    r.Get(g, "timeout", "gripper", &gc.timeout);
+    r.Positive(gc.timeout, "gripper.timeout");
+    GripperRegisterMap& m = gc.map;
+    if (const YAML::Node goal = g["goal"]) {
+      r.Keys(goal, "gripper.goal",
+             {"inside_grip", "outside_grip", "speed_mm_s", "force_n", "distance_mm", "activate_module",
+              "module_strength", "pad", "goal_sequence"});
+      r.Get(goal, "inside_grip", "gripper.goal", &m.inside_grip);
+      r.Get(goal, "outside_grip", "gripper.goal", &m.outside_grip);
+      r.Get(goal, "speed_mm_s", "gripper.goal", &m.speed_mm_s);
+      r.Get(goal, "force_n", "gripper.goal", &m.force_n);
+      r.Get(goal, "distance_mm", "gripper.goal", &m.distance_mm);
+      r.Get(goal, "activate_module", "gripper.goal", &m.activate_module);
+      r.Get(goal, "module_strength", "gripper.goal", &m.module_strength);
+      r.Get(goal, "pad", "gripper.goal", &m.pad);
+      r.Get(goal, "goal_sequence", "gripper.goal", &m.goal_sequence);
+    }
+    if (const YAML::Node st = g["status"]) {
+      r.Keys(st, "gripper.status", {"registers", "jaw_width", "jaw_force", "vacuum_level", "object_detected"});
+      std::string kind = "input";
+      r.Get(st, "registers", "gripper.status", &kind);
+      if (kind != "input" && kind != "holding") r.Fail("gripper.status.registers", "'" + kind + "' is not input or holding");
+      m.status_in_input_registers = kind == "input";
+      auto reg = [&](const char* key, StatusRegister* out) {
+        if (const YAML::Node n = st[key]) {
+          const std::string where = std::string("gripper.status.") + key;
+          r.Keys(n, where, {"address", "scale"});
+          r.Get(n, "address", where, &out->address);
+          r.Get(n, "scale", where, &out->scale);
+        }
+      };
+      reg("jaw_width", &m.jaw_width);
+      reg("jaw_force", &m.jaw_force);
+      reg("vacuum_level", &m.vacuum_level);
+      reg("object_detected", &m.object_detected);
+    }
+    r.Get(g, "sealed_on", "gripper", &m.sealed_on);
+    r.Get(g, "sealed_off", "gripper", &m.sealed_off);
+    try {
+      m.Validate();
+    } catch (const std::invalid_argument& e) {
+      r.Fail("gripper", e.what());
+    }
+    c.gripper = gc;
+  }
+
+  if (const YAML::Node cam = root["camera"]) {
+    r.Keys(cam, "camera", {"type", "replay", "device"});
+    r.Get(cam, "type", "camera", &c.camera_type);
+    if (c.camera_type != "none" && c.camera_type != "replay" && c.camera_type != "aravis")
+      r.Fail("camera.type", "'" + c.camera_type + "' is not none, replay or aravis");
+    r.Get(cam, "replay", "camera", &c.camera_replay);
+    r.Get(cam, "device", "camera", &c.camera_aravis_id);
+    if (c.camera_type == "replay") {
+      if (c.camera_replay.empty()) r.Fail("camera.replay", "missing (the index YAML of the recording)");
+      const std::filesystem::path p = c.camera_replay;
+      if (p.is_relative()) c.camera_replay = (std::filesystem::path(base_dir) / p).string();
+    }
+  }
+  if (!c.plant.urdf_path.empty()) {
+    const std::filesystem::path p = c.plant.urdf_path;
+    if (p.is_relative()) c.plant.urdf_path = motion::FindModelFile(c.plant.urdf_path);
+  }
+  return c;
+}
+
+CellHardwareConfig LoadCellConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open the cell config");
+  std::stringstream s;
+  s << in.rdbuf();
+  return ParseCellConfig(s.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+std::unique_ptr<HardwarePlant> MakeHardwarePlant(const CellHardwareConfig& config) {
+  auto secondary = std::make_shared<SecondaryInterface>(config.robot.host, config.secondary_port, config.robot.io_timeout);
+  UrDriverConfig rc = config.robot;
+  // The workspace box is checked on the jaw TCP (FK of the commanded joints).
+  HardwarePlantOptions options = config.plant;
+  std::shared_ptr<DepthCameraInterface> camera;
+  if (config.camera_type == "replay") camera = std::make_shared<DepthReplaySource>(config.camera_replay);
+  if (config.camera_type == "aravis")
+    throw std::invalid_argument("camera.type aravis: the GenICam camera is a 2D block (AravisCamera), not a depth "
+                                "source; use it as its own block next to the plant");
+  std::shared_ptr<ModbusGripper> gripper;
+  if (config.gripper) gripper = std::make_shared<ModbusGripper>(*config.gripper);
+  const std::string urdf = options.urdf_path.empty() ? motion::FindModelFile("ur10/ur10.urdf") : options.urdf_path;
+  auto model = std::make_shared<motion::RobotModel>(motion::RobotModel::FromUrdfFile(urdf));
+  auto chain = std::make_shared<motion::KinematicChain>(*model, options.root_link, "tcp");
+  rc.limits.tool_position = [model, chain](const plants::ArmVector& q) -> Eigen::Vector3d {
+    const Eigen::Isometry3d X_RT = chain->CalcPose(q);
+    return X_RT.translation();
+  };
+  auto robot = std::make_shared<UrRobotDriver>(rc, secondary);
+  robot->Connect();
+  if (options.robot_cycles_itself) robot->RunInBackground();
+  return std::make_unique<HardwarePlant>(options, robot, gripper, camera);
+}
+
+}  // namespace tracepick::hardware

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tracepick/plants/hardware/hardware_plant.h"
+#include "tracepick/plants/hardware/modbus_gripper.h"
+#include "tracepick/plants/hardware/ur_robot_driver.h"
+
+namespace tracepick::hardware {
+
+/// Everything cell.yaml says (the format is documented in plants/hardware/README.md).
+struct CellHardwareConfig {
+  HardwarePlantOptions plant;
+  UrDriverConfig robot;
+  int secondary_port{30002};
+  std::string joint_limits{"thesis_table_4_1"};  ///< named JointLimits set for the client-side limits
+  std::optional<ModbusGripperConfig> gripper;     ///< absent: no gripper
+  std::string camera_type{"none"};                ///< none | replay | aravis
+  std::string camera_replay;                      ///< replay: index YAML (relative to cell.yaml)
+  std::string camera_aravis_id;                   ///< aravis: device id (empty: first)
+};
+
+/// Parses a cell.yaml; throws std::invalid_argument naming the file, the key and the value.
+CellHardwareConfig LoadCellConfig(const std::string& path);
+CellHardwareConfig ParseCellConfig(const std::string& yaml_text, const std::string& source = "<string>",
+                                   const std::string& base_dir = ".");
+
+/// Connects the drivers of `config` (robot: RTDE + secondary interface; gripper: Modbus;
+/// camera) and builds the plant; the robot cycles on its own thread when
+/// plant.robot_cycles_itself. Throws what the drivers throw when a device is unreachable.
+std::unique_ptr<HardwarePlant> MakeHardwarePlant(const CellHardwareConfig& config);
+
+}  // namespace tracepick::hardware

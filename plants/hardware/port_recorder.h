@@ -1,0 +1,35 @@
+#pragma once
+
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "tracepick/systems/framework/leaf_system.h"
+
+namespace tracepick::hardware {
+
+/// Records the hardware plant's measured ports to a JSON-lines log, one object per `period`:
+///
+///   {"t": 0.002, "joint_position": [6], "joint_velocity": [6], "X_R_tcp": [16, column-major],
+///    "gripper_state": {...}, "fault": {"active": false, "source": "", "message": "", "time": 0}}
+///
+/// Inputs (connect them to the plant outputs of the same names): joint_position,
+/// joint_velocity, X_R_tcp, gripper_state, fault. A replay block can feed a log back to a
+/// simulated diagram; camera frames are not logged (record them with the depth replay format).
+/// Throws std::runtime_error naming the path when it cannot be opened.
+class PortRecorder final : public systems::LeafSystem {
+ public:
+  PortRecorder(const std::string& path, double period);
+  const std::string& path() const { return path_; }
+  /// Flushes the file (also done by the destructor).
+  void Flush() const;
+
+ private:
+  systems::EventStatus Write(const systems::Context& context) const;
+  std::string path_;
+  mutable std::mutex mutex_;
+  std::unique_ptr<std::ofstream> out_;
+};
+
+}  // namespace tracepick::hardware

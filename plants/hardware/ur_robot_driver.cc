@@ -1,0 +1,287 @@
+#include "tracepick/plants/hardware/ur_robot_driver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace tracepick::hardware {
+namespace {
+
+const std::vector<std::string> kOutputs{"timestamp", "actual_q", "actual_qd", "actual_TCP_pose", "robot_mode",
+                                        "safety_mode"};
+
+const char* SafetyModeName(std::int32_t m) {
+  switch (m) {
+    case 1: return "normal";
+    case 2: return "reduced";
+    case 3: return "protective stop";
+    case 4: return "recovery";
+    case 5: return "safeguard stop";
+    case 6: return "system emergency stop";
+    case 7: return "robot emergency stop";
+    case 8: return "violation";
+    case 9: return "fault";
+    default: return "unknown";
+  }
+}
+
+plants::ArmVector ToArm(const RtdeValue& v, const char* name) {
+  const auto* a = std::get_if<std::array<double, 6>>(&v);
+  if (!a) throw RtdeError(std::string("UR driver: ") + name + " is not a VECTOR6D");
+  plants::ArmVector out;
+  for (int i = 0; i < 6; ++i) out[i] = (*a)[i];
+  return out;
+}
+
+}  // namespace
+
+UrRobotDriver::UrRobotDriver(UrDriverConfig config, std::shared_ptr<ScriptSink> script, Clock clock)
+    : config_(std::move(config)), script_(std::move(script)), clock_(std::move(clock)) {
+  if (!script_) throw std::invalid_argument("UrRobotDriver: no script sink (secondary interface) given");
+  if (!(config_.control_period > 0)) throw std::invalid_argument("UrRobotDriver: control_period must be > 0");
+  if (config_.missed_state_cycles < 1) throw std::invalid_argument("UrRobotDriver: missed_state_cycles must be >= 1");
+  if (!(config_.command_timeout > 0)) throw std::invalid_argument("UrRobotDriver: command_timeout must be > 0");
+  config_.limits.Validate();
+  config_.script.control_period = config_.control_period;
+  GenerateServoScript(config_.script);  // validates the script options now, not at Connect
+}
+
+UrRobotDriver::~UrRobotDriver() { StopBackground(); }
+
+void UrRobotDriver::Connect() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  rtde_ = std::make_unique<RtdeClient>(config_.host, config_.rtde_port, config_.io_timeout);
+  if (!rtde_->RequestProtocolVersion(2))
+    throw RtdeError("UR driver: " + config_.host + " refused RTDE protocol version 2");
+  const UrControlVersion v = rtde_->GetUrControlVersion();
+  if (v.major < 3) throw RtdeError("UR driver: URControl " + std::to_string(v.major) + " is too old for RTDE");
+  rtde_->SetupOutputs(kOutputs, 1.0 / config_.control_period);
+  std::vector<std::string> inputs;
+  for (int i = 0; i < 6; ++i) inputs.push_back("input_double_register_" + std::to_string(config_.script.double_register_base + i));
+  inputs.push_back("input_int_register_" + std::to_string(config_.script.sequence_register));
+  input_recipe_ = rtde_->SetupInputs(inputs);
+  // Registers first (sequence 0, targets 0), so the program starts from a known value.
+  sequence_ = 0;
+  std::vector<RtdeValue> values(6, 0.0);
+  values.push_back(sequence_);
+  rtde_->SendInputs(input_recipe_, values);
+  rtde_->Start();
+  auto first = rtde_->ReceiveOutputs(std::max(config_.io_timeout, 3 * config_.control_period));
+  if (!first) throw RtdeError("UR driver: no state package within " + std::to_string(config_.io_timeout) + " s of start");
+  ParseStateLocked(*first);
+  last_state_time_ = clock_();
+  last_cycle_time_ = last_state_time_;
+  missed_cycles_ = 0;
+  has_command_ = false;
+  script_->SendScript(GenerateServoScript(config_.script));
+}
+
+void UrRobotDriver::ParseStateLocked(const std::vector<RtdeValue>& values) {
+  state_.controller_time = std::get<double>(values[0]);
+  state_.q = ToArm(values[1], "actual_q");
+  state_.qd = ToArm(values[2], "actual_qd");
+  const plants::ArmVector pose = ToArm(values[3], "actual_TCP_pose");
+  state_.tcp_pose = pose;
+  state_.robot_mode = std::get<std::int32_t>(values[4]);
+  state_.safety_mode = std::get<std::int32_t>(values[5]);
+  ++state_.packages;
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(state_.q[i]) || !std::isfinite(state_.qd[i]))
+      throw RtdeError("UR driver: state package with a non-finite actual_q/actual_qd of joint " + std::to_string(i));
+}
+
+void UrRobotDriver::Command(const plants::ArmVector& q, const plants::ArmVector& qd) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (fault_.active) return;  // no motion until Reset
+  const double now = clock_();
+  (void)qd;  // servoj takes positions only; the feed-forward is implied by the stream
+  if (!has_command_) {
+    // The first target is checked against where the arm is.
+    if (auto v = FindLimitViolation(config_.limits, q, state_.q, state_.qd, config_.control_period)) {
+      LatchLocked("limits", "command refused: " + *v);
+      return;
+    }
+    v_target_ = (q - state_.q) / config_.control_period;
+    q_target_ = q;
+    last_sent_time_ = now;
+    has_command_ = true;
+  } else if (q != q_target_) {
+    const double dt = std::max(config_.control_period, now - last_sent_time_);
+    if (auto v = FindLimitViolation(config_.limits, q, q_target_, v_target_, dt)) {
+      LatchLocked("limits", "command refused: " + *v);
+      return;
+    }
+    v_target_ = (q - q_target_) / dt;
+    q_target_ = q;
+    last_sent_time_ = now;
+  }
+  last_command_time_ = now;
+}
+
+void UrRobotDriver::Cycle() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  CycleLocked();
+}
+
+void UrRobotDriver::CycleLocked() {
+  if (!rtde_) throw std::logic_error("UrRobotDriver: Cycle before Connect");
+  if (fault_.active) return;  // the stop went out when the fault latched
+  // A cycle that comes much less than a period after the previous one (a late thread catching
+  // up) is not a controller cycle the robot could have filled: it does not count as a miss.
+  const double started = clock_();
+  const bool full_cycle = started - last_cycle_time_ >= 0.5 * config_.control_period;
+  last_cycle_time_ = started;
+  try {
+    auto out = rtde_->ReceiveOutputs(config_.state_wait);
+    if (out) {
+      ParseStateLocked(*out);
+      last_state_time_ = clock_();
+      missed_cycles_ = 0;
+    } else if (full_cycle) {
+      ++missed_cycles_;
+    }
+  } catch (const std::exception& e) {
+    LatchLocked("robot", e.what());
+    return;
+  }
+  const double now = clock_();
+  if (state_.safety_mode != 1 && state_.safety_mode != 2) {
+    LatchLocked("robot", "safety mode " + std::to_string(state_.safety_mode) + " (" + SafetyModeName(state_.safety_mode) + ")");
+    return;
+  }
+  // Counted cycles, and time in case this Cycle came late (half a period of slack for jitter).
+  const double state_age = now - last_state_time_;
+  if (missed_cycles_ >= config_.missed_state_cycles ||
+      state_age > (config_.missed_state_cycles + 0.5) * config_.control_period) {
+    std::ostringstream s;
+    s << "no RTDE state package for " << missed_cycles_ << " cycles (" << state_age << " s; limit "
+      << config_.missed_state_cycles << " cycles of " << config_.control_period << " s)";
+    LatchLocked("watchdog", s.str());
+    return;
+  }
+  if (!has_command_) return;  // the program waits for the first target
+  if (now - last_command_time_ > config_.command_timeout) {
+    std::ostringstream s;
+    s << "no new command from the diagram for " << now - last_command_time_ << " s (timeout " << config_.command_timeout
+      << " s)";
+    LatchLocked("watchdog", s.str());
+    return;
+  }
+  std::vector<RtdeValue> values;
+  for (int i = 0; i < 6; ++i) values.emplace_back(q_target_[i]);
+  // Wraps far beyond any run; stays positive (negative means stop).
+  sequence_ = sequence_ == 0x7FFFFFFF ? 1 : sequence_ + 1;
+  values.emplace_back(sequence_);
+  try {
+    rtde_->SendInputs(input_recipe_, values);
+    q_sent_ = q_target_;
+  } catch (const std::exception& e) {
+    LatchLocked("robot", e.what());
+  }
+}
+
+void UrRobotDriver::LatchLocked(const std::string& source, const std::string& message) {
+  if (fault_.active) return;  // the first cause is the one that matters
+  fault_.active = true;
+  fault_.source = source;
+  fault_.message = message;
+  fault_.time = clock_();
+  SendStopLocked();
+}
+
+void UrRobotDriver::SendStopLocked() {
+  // Both paths, so one broken link does not keep the arm moving.
+  std::string failures;
+  if (rtde_ && rtde_->is_open()) {
+    try {
+      std::vector<RtdeValue> values;
+      for (int i = 0; i < 6; ++i) values.emplace_back(q_sent_[i]);
+      values.emplace_back(std::int32_t{-1});
+      rtde_->SendInputs(input_recipe_, values);
+    } catch (const std::exception& e) {
+      failures += std::string("; stop register not sent: ") + e.what();
+    }
+  }
+  try {
+    script_->SendScript(GenerateStopScript(config_.script.stop_deceleration));
+  } catch (const std::exception& e) {
+    failures += std::string("; stopj program not sent: ") + e.what();
+  }
+  fault_.message += failures;
+  if (stops_sent_++ == 0) first_stop_time_ = clock_();
+}
+
+void UrRobotDriver::Fault(const std::string& source, const std::string& message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  LatchLocked(source, message);
+}
+
+void UrRobotDriver::Reset() {
+  bool reconnect;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reconnect = !rtde_ || !rtde_->is_open();
+    fault_ = HardwareFault{};
+    has_command_ = false;
+    missed_cycles_ = 0;
+    last_state_time_ = clock_();
+    if (!reconnect) {
+      // The stop program replaced the servo program: send it again.
+      script_->SendScript(GenerateServoScript(config_.script));
+      return;
+    }
+  }
+  Connect();
+}
+
+RobotState UrRobotDriver::state() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return state_;
+}
+HardwareFault UrRobotDriver::fault() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return fault_;
+}
+int UrRobotDriver::stops_sent() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stops_sent_;
+}
+double UrRobotDriver::first_stop_time() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return first_stop_time_;
+}
+std::int32_t UrRobotDriver::sequence() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return sequence_;
+}
+
+void UrRobotDriver::RunInBackground() {
+  if (background_.joinable()) return;
+  background_stop_ = false;
+  background_ = std::thread([this] {
+    auto next = std::chrono::steady_clock::now();
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(config_.control_period));
+    while (!background_stop_) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        try {
+          CycleLocked();
+        } catch (const std::exception& e) {
+          LatchLocked("robot", e.what());
+        }
+      }
+      // Late (a loaded machine): skip the lost cycles instead of running them back to back.
+      next = std::max(next + period, std::chrono::steady_clock::now());
+      std::this_thread::sleep_until(next);
+    }
+  });
+}
+
+void UrRobotDriver::StopBackground() {
+  background_stop_ = true;
+  if (background_.joinable()) background_.join();
+}
+
+}  // namespace tracepick::hardware

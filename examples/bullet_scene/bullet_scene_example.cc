@@ -55,7 +55,15 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--parts") {
+    if (a == "--help" || a == "-h") {
+      std::printf(
+          "usage: %s [--parts N] [--seed S] [--out DIR] [--noise]\n"
+          "Drops N catalogue parts into the bin (seeded), moves the eye-in-hand camera above it and writes\n"
+          "DIR/depth.png (16-bit mm), DIR/part_ids.png (colour-coded) and DIR/color.png.\n"
+          "  --noise   apply the RealSense depth noise model\n",
+          argv[0]);
+      return 0;
+    } else if (a == "--parts") {
       num_parts = std::stoi(next());
     } else if (a == "--seed") {
       seed = std::stoull(next());

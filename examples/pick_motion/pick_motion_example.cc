@@ -232,7 +232,15 @@ int Run() {
 }  // namespace
 }  // namespace tracepick::motion
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 1) {
+    const bool help = std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h";
+    std::fprintf(help ? stdout : stderr,
+                 "usage: %s\nPlans and prints a collision-free UR10 suction pick over a bin: home -> pre-grasp "
+                 "(joint space, around obstacles if needed) -> grasp -> lift (straight tool lines) -> place.\n",
+                 argv[0]);
+    return help ? 0 : 2;
+  }
   try {
     return tracepick::motion::Run();
   } catch (const std::exception& e) {

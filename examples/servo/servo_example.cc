@@ -5,6 +5,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "tracepick/examples/servo/servo_config.h"
 #include "tracepick/examples/servo/servo_diagram.h"
@@ -14,6 +15,12 @@
 int main(int argc, char** argv) {
   using namespace tracepick;
   using examples::ServoDiagram;
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << "usage: " << argv[0] << " [CONFIG.yaml]\n"
+              << "Simulates the PID servo on the mass-spring-damper plant (examples/servo/servo.yaml documents the "
+                 "config) and prints the step response.\n";
+    return 0;
+  }
   try {
     if (argc > 2) {
       std::cerr << "usage: " << argv[0] << " [CONFIG.yaml]\n";

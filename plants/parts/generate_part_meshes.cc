@@ -10,6 +10,10 @@
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("usage: %s [DIR]\nRewrites the five thesis part meshes (mm) into DIR (default: models/parts).\n", argv[0]);
+    return 0;
+  }
   try {
     const std::string dir = argc > 1 ? argv[1] : tracepick::motion::ModelsDirectory() + "/parts";
     for (const auto& part : tracepick::parts::ThesisPartMeshes()) {

@@ -16,6 +16,12 @@
 
 int main(int argc, char** argv) {
   using namespace tracepick::tracepen;
+  if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << "usage: udp_pen_sender_example [address] [port 1-65535] [count >= 0] [rate_hz (0, 1000]]\n"
+                 "Sends pen datagrams (systems/tracepen/pen_datagram.h) to a LivePenSource: a template for a\n"
+                 "bridge from a tracker SDK. Defaults: 127.0.0.1 30555 500 100.\n";
+    return 0;
+  }
   const std::string address = argc > 1 ? argv[1] : "127.0.0.1";
   const int port = argc > 2 ? std::atoi(argv[2]) : 30555;
   const int count = argc > 3 ? std::atoi(argv[3]) : 500;

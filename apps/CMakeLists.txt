@@ -22,6 +22,8 @@ target_link_libraries(tracepick_cli_lib
 # train / evaluate: the FCN library, and OpenCV for the loss plot and overlay PNGs.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(tracepick_cli_lib PUBLIC tracepick_fcn PRIVATE ${OpenCV_LIBS})
+# dataset generate: scenes settled in the Bullet plant, labels from geometry.
+target_link_libraries(tracepick_cli_lib PUBLIC tracepick_synthetic)
 target_compile_definitions(tracepick_cli_lib PRIVATE
   TRACEPICK_VERSION="${PROJECT_VERSION}"
   TRACEPICK_BUILD_TYPE="$<IF:$<CONFIG:>,unknown,$<CONFIG>>")

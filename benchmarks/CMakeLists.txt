@@ -24,3 +24,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hardware_benchmarks.cc" AND TARGET tracep
   target_include_directories(hardware_benchmarks PRIVATE ${_hw_peers})
   target_link_libraries(hardware_benchmarks PRIVATE tracepick_hardware benchmark::benchmark)
 endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/dataset_benchmarks.cc" AND TARGET tracepick_synthetic)
+  add_executable(dataset_benchmarks dataset_benchmarks.cc)
+  target_link_libraries(dataset_benchmarks PRIVATE tracepick_synthetic benchmark::benchmark)
+endif()

@@ -6,4 +6,5 @@ add_subdirectory(parts)
 add_subdirectory(rendering)
 # The Bullet plant is its own library, tracepick::bullet (links Bullet double precision).
 add_subdirectory(bullet)
+add_subdirectory(synthetic)
 add_subdirectory(hardware)

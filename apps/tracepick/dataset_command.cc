@@ -2,12 +2,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tracepick/apps/tracepick/progress_bar.h"
 #include "tracepick/perception/dataset/toy_dataset.h"
+#include "tracepick/plants/synthetic/dataset_generator.h"
 
 namespace tracepick::apps {
 
 CLI::App* AddDatasetCommand(CLI::App* parent, ToyDatasetOptions* options) {
-  CLI::App* dataset = parent->add_subcommand("dataset", "Datasets for the FCN (see 'tracepick dataset toy --help')");
+  CLI::App* dataset = parent->add_subcommand("dataset", "Datasets for the FCN (see 'tracepick dataset toy --help', 'tracepick dataset generate --help')");
   dataset->require_subcommand(1);
   CLI::App* toy = dataset->add_subcommand(
       "toy", "Write a small generated dataset (boxes and cylinders, exact depth and labels) in the thesis layout");
@@ -32,6 +34,63 @@ int RunToyDataset(const ToyDatasetOptions& options, std::ostream& out) {
   const perception::ToyDatasetSummary summary = perception::WriteToyDataset(options.out, config);
   out << "wrote " << summary.frames << " frames (" << summary.suction_labels << " suction and "
       << summary.grasp_labels << " grasp labels) to " << options.out << "\n";
+  return 0;
+}
+
+CLI::App* AddDatasetGenerateCommand(CLI::App* parent, GenerateDatasetOptions* options) {
+  CLI::App* dataset = parent->get_subcommand("dataset");
+  CLI::App* gen = dataset->add_subcommand(
+      "generate",
+      "Generate a labelled dataset from a part catalogue: parts settled on the table in the Bullet plant, "
+      "a dome of camera views, suction labels (L/M/S) computed from the part geometry");
+  gen->add_option("--parts", options->parts, "Part catalogue YAML (default: the five thesis parts)")->type_name("CATALOGUE");
+  gen->add_option("--out", options->out, "Dataset folder (created; finished frames are kept: a rerun resumes)")
+      ->type_name("DIR")
+      ->required();
+  gen->add_option("--seed", options->seed, "Seed: the same seed writes the same dataset");
+  gen->add_option("--scenes", options->scenes, "Scenes (recordings) per part")->check(CLI::Range(1, 100000));
+  gen->add_option("--views", options->views, "Dome views (frames) per scene")->check(CLI::Range(1, 10000));
+  gen->add_option("--bin-scenes", options->bin_scenes, "Clutter recordings: parts of the catalogue dropped into the bin")
+      ->check(CLI::Range(0, 100000));
+  gen->add_option("--bin-parts", options->bin_parts, "Parts per bin scene")->check(CLI::Range(1, 100));
+  gen->add_flag("--noise", options->noise, "Apply the RealSense depth noise model to the saved depth");
+  gen->add_option("--width", options->width, "Image width (px); the D435i 640x480 depth intrinsics are scaled")
+      ->check(CLI::Range(16, 4096));
+  gen->add_option("--height", options->height, "Image height (px)")->check(CLI::Range(16, 4096));
+  return gen;
+}
+
+int RunDatasetGenerate(const GenerateDatasetOptions& options, std::ostream& out, std::ostream& err, bool interactive) {
+  const parts::PartCatalogue catalogue =
+      options.parts.empty() ? parts::PartCatalogue::LoadDefault() : parts::PartCatalogue::LoadFile(options.parts);
+  synthetic::GeneratorOptions g;
+  g.out = options.out;
+  g.seed = options.seed;
+  g.scenes = options.scenes;
+  g.views = options.views;
+  g.noise = options.noise;
+  g.bin_scenes = options.bin_scenes;
+  g.bin_parts = options.bin_parts;
+  const perception::CameraIntrinsics d435 = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
+  const double sx = options.width / 640.0, sy = options.height / 480.0;
+  g.intrinsics = perception::CameraIntrinsics(options.width, options.height, d435.fx() * sx, d435.fy() * sy,
+                                              (d435.cx() + 0.5) * sx - 0.5, (d435.cy() + 0.5) * sy - 0.5);
+  ProgressBar::Options bar_options;
+  bar_options.label = "dataset";
+  bar_options.unit = "frames";
+  bar_options.interactive = interactive;
+  const int total = (catalogue.size() * options.scenes + options.bin_scenes) * options.views;
+  ProgressBar bar(err, total, bar_options);
+  const synthetic::GeneratorSummary summary =
+      synthetic::GenerateDataset(catalogue, g, [&](int done, int) { bar.Update(done); });
+  bar.Finish();
+  out << "wrote " << summary.frames_written << " frames (" << summary.frames_skipped << " already there) of "
+      << summary.scenes << " new scenes to " << options.out << "\n";
+  for (const auto& [key, count] : summary.suction_labels) out << "  " << key << ": " << count << " labels\n";
+  if (!summary.problems.empty()) {
+    out << summary.problems.size() << " problem(s):\n";
+    for (const std::string& p : summary.problems) out << "  " << p << "\n";
+  }
   return 0;
 }
 

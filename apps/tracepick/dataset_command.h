@@ -28,4 +28,27 @@ CLI::App* AddDatasetCommand(CLI::App* parent, ToyDatasetOptions* options);
 /// std::exception on bad options or unwritable output.
 int RunToyDataset(const ToyDatasetOptions& options, std::ostream& out);
 
+struct GenerateDatasetOptions {
+  std::string parts;  ///< catalogue YAML; empty = the default catalogue (the five thesis parts)
+  std::string out;
+  std::uint64_t seed{1};
+  int scenes{2};      ///< per part
+  int views{12};      ///< dome views per scene
+  int bin_scenes{0};  ///< mixed-bin recordings (DIR/bin/scene_NNN)
+  int bin_parts{6};   ///< parts per bin
+  bool noise{false};  ///< RealSense depth noise on the saved depth
+  int width{640};
+  int height{480};
+};
+
+/// Adds `generate` under the `dataset` subcommand AddDatasetCommand made (call that first):
+/// single parts settled on the table in the Bullet plant, rendered from a dome of views, with
+/// suction labels computed from geometry (plants/synthetic/dataset_generator.h). Returns it.
+CLI::App* AddDatasetGenerateCommand(CLI::App* parent, GenerateDatasetOptions* options);
+
+/// Generates the dataset with a progress bar on `err` (redrawn in place when `interactive`); a
+/// summary (frames written / skipped, labels per part and pad, per-part problems) on `out`.
+/// Returns 0; throws std::exception on bad options or unwritable output.
+int RunDatasetGenerate(const GenerateDatasetOptions& options, std::ostream& out, std::ostream& err, bool interactive);
+
 }  // namespace tracepick::apps

@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   CLI::App* diagram = AddDiagramCommand(&app, &diagram_options);
   ToyDatasetOptions toy_dataset_options;
   CLI::App* toy_dataset = AddDatasetCommand(&app, &toy_dataset_options);
+  GenerateDatasetOptions generate_dataset_options;
+  CLI::App* generate_dataset = AddDatasetGenerateCommand(&app, &generate_dataset_options);
   TrainOptions train_options;
   CLI::App* train = AddTrainCommand(&app, &train_options);
   EvaluateOptions evaluate_options;
@@ -85,6 +87,10 @@ int main(int argc, char** argv) {
     if (toy_dataset->parsed()) {
       command = "tracepick dataset toy";
       return RunToyDataset(toy_dataset_options, std::cout);
+    }
+    if (generate_dataset->parsed()) {
+      command = "tracepick dataset generate";
+      return RunDatasetGenerate(generate_dataset_options, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
     }
     if (train->parsed()) {
       command = "tracepick train";

@@ -9,6 +9,6 @@ target_link_libraries(consumer PRIVATE tracepick::tracepick)
 
 # Components: the Bullet plant (brings its own dependency, Bullet in double precision) and the
 # hardware plant (libmodbus, Aravis).
-find_package(tracepick REQUIRED COMPONENTS bullet hardware)
+find_package(tracepick REQUIRED COMPONENTS synthetic bullet hardware)
 add_executable(plant_consumer plant_consumer.cc)
 target_link_libraries(plant_consumer PRIVATE tracepick::bullet tracepick::hardware)

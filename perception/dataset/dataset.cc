@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tracepick/common/fnv1a_hash.h"
 #include "tracepick/perception/image_io.h"
 
 namespace tracepick::perception {
@@ -251,19 +252,13 @@ DatasetSplit SplitDataset(const std::vector<DatasetFrame>& frames, double valida
 }
 
 std::string HashDatasetFiles(const std::vector<DatasetFrame>& frames) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const char* p, size_t n) {
-    for (size_t i = 0; i < n; ++i) {
-      h ^= static_cast<unsigned char>(p[i]);
-      h *= 1099511628211ull;
-    }
-  };
+  std::uint64_t h = kFnv1aOffset;
   for (const auto& f : frames) {
     for (const std::string& file : {f.label_path, f.depth_path}) {
       std::ifstream in(file, std::ios::binary);
       if (!in) Fail(file, "cannot open for hashing");
       char buf[1 << 16];
-      while (in.read(buf, sizeof buf) || in.gcount() > 0) mix(buf, static_cast<size_t>(in.gcount()));
+      while (in.read(buf, sizeof buf) || in.gcount() > 0) h = Fnv1a64(buf, static_cast<size_t>(in.gcount()), h);
     }
   }
   std::ostringstream os;

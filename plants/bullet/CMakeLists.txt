@@ -12,6 +12,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET GLOBAL bullet-float64)
 
 add_library(tracepick_bullet
   bullet_plant.cc
+  cell_render_meshes.cc
   cell_world.cc
   multibody_builder.cc
   scene_generator.cc)

@@ -5,9 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "tracepick/common/mesh_io.h"
 #include "tracepick/common/random_generator.h"
-#include "tracepick/plants/parts/part_meshes.h"
+#include "tracepick/plants/bullet/cell_render_meshes.h"
 
 namespace tracepick::bullet {
 
@@ -29,30 +28,6 @@ struct BulletPlant::WorldCache {
   Eigen::VectorXd mirror;  // the state the world holds (bit for bit)
 };
 
-namespace {
-
-// Robot visuals (or collisions when a link has no visual) as one mesh in the link frame.
-TriangleMesh LinkMesh(const motion::RobotLink& link) {
-  TriangleMesh out;
-  const std::vector<motion::Shape>& shapes = link.visuals.empty() ? link.collisions : link.visuals;
-  for (const motion::Shape& s : shapes) {
-    const motion::Geometry& g = s.geometry;
-    switch (g.type) {
-      case motion::GeometryType::kBox: out.Append(parts::BoxMesh(g.box_size), s.X_LG); break;
-      case motion::GeometryType::kCylinder: out.Append(parts::CylinderMesh(g.radius, g.length, 24), s.X_LG); break;
-      case motion::GeometryType::kSphere: out.Append(parts::SphereMesh(g.radius, 8, 16), s.X_LG); break;
-      case motion::GeometryType::kMesh: out.Append(ReadMesh(g.mesh_path).Transformed(Eigen::Isometry3d::Identity(), g.mesh_scale), s.X_LG); break;
-    }
-  }
-  return out;
-}
-
-constexpr std::int32_t kRobotLabel = -1;
-constexpr std::int32_t kTableLabel = -2;
-constexpr std::int32_t kBinLabel = -3;
-
-}  // namespace
-
 BulletPlant::BulletPlant(CellConfig config, Scene scene, SimCameraOptions camera)
     : LeafSystem("bullet_plant"), config_(std::move(config)), scene_(std::move(scene)), camera_(std::move(camera)) {
   // A prototype world checks the URDF, parts and bin now and gives the initial state.
@@ -63,27 +38,13 @@ BulletPlant::BulletPlant(CellConfig config, Scene scene, SimCameraOptions camera
   // The render scene: robot links, table, bin, parts (poses in this order at render time).
   rendering::RenderScene render;
   for (const motion::RobotLink& link : prototype.robot_model().links()) {
-    TriangleMesh mesh = LinkMesh(link);
-    if (mesh.empty()) continue;
-    render.Add(rendering::RenderMesh{std::move(mesh), kRobotLabel, perception::Rgb{160, 165, 170}});
+    rendering::RenderMesh mesh = LinkRenderMesh(link);
+    if (mesh.mesh.empty()) continue;
+    render.Add(std::move(mesh));
     render_links_.push_back(link.name);
   }
-  render.Add(rendering::RenderMesh{parts::BoxMesh(config_.table.size), kTableLabel, perception::Rgb{120, 100, 80}});
-  {
-    const BinConfig& b = config_.bin;
-    const Eigen::Vector3d in = b.inner_size;
-    const double w = b.wall_thickness;
-    TriangleMesh bin;
-    auto box = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
-      bin.Append(parts::BoxMesh(size), Eigen::Isometry3d(Eigen::Translation3d(centre)));
-    };
-    box({in.x() + 2 * w, in.y() + 2 * w, w}, {0, 0, -w / 2});
-    box({w, in.y() + 2 * w, in.z()}, {in.x() / 2 + w / 2, 0, in.z() / 2});
-    box({w, in.y() + 2 * w, in.z()}, {-in.x() / 2 - w / 2, 0, in.z() / 2});
-    box({in.x(), w, in.z()}, {0, in.y() / 2 + w / 2, in.z() / 2});
-    box({in.x(), w, in.z()}, {0, -in.y() / 2 - w / 2, in.z() / 2});
-    render.Add(rendering::RenderMesh{std::move(bin), kBinLabel, perception::Rgb{40, 80, 160}});
-  }
+  render.Add(TableRenderMesh(config_.table));
+  render.Add(BinRenderMesh(config_.bin));
   for (const PartInstance& p : scene_.parts) render.Add(rendering::RenderMesh{p.type->visual_mesh, p.id, p.type->color});
   renderer_ = std::make_unique<rendering::DepthRenderer>(std::move(render));
 

@@ -7,9 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tracepick/common/fnv1a_hash.h"
 #include "tracepick/common/random_generator.h"
 #include "tracepick/perception/dataset/dataset.h"
 #include "tracepick/perception/image_io.h"
+#include "tracepick/plants/bullet/cell_render_meshes.h"
 #include "tracepick/plants/bullet/scene_generator.h"
 #include "tracepick/plants/parts/part_meshes.h"
 
@@ -18,30 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::int32_t kTableLabel = -1;
-constexpr std::int32_t kBinLabel = -2;
-
-// The bin's walls and floor in its frame B (as the Bullet plant renders it).
-TriangleMesh BinMesh(const bullet::BinConfig& b) {
-  const Eigen::Vector3d in = b.inner_size;
-  const double w = b.wall_thickness;
-  TriangleMesh bin;
-  auto box = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
-    bin.Append(parts::BoxMesh(size), Eigen::Isometry3d(Eigen::Translation3d(centre)));
-  };
-  box({in.x() + 2 * w, in.y() + 2 * w, w}, {0, 0, -w / 2});
-  box({w, in.y() + 2 * w, in.z()}, {in.x() / 2 + w / 2, 0, in.z() / 2});
-  box({w, in.y() + 2 * w, in.z()}, {-in.x() / 2 - w / 2, 0, in.z() / 2});
-  box({in.x(), w, in.z()}, {0, in.y() / 2 + w / 2, in.z() / 2});
-  box({in.x(), w, in.z()}, {0, -in.y() / 2 - w / 2, in.z() / 2});
-  return bin;
-}
-
 rendering::RenderScene MakeScene(const bullet::CellConfig& config, const std::vector<SceneLabeler::Part>& parts,
                                  bool with_bin) {
   rendering::RenderScene scene;
-  scene.Add(rendering::RenderMesh{parts::BoxMesh(config.table.size), kTableLabel, perception::Rgb{120, 100, 80}});
-  if (with_bin) scene.Add(rendering::RenderMesh{BinMesh(config.bin), kBinLabel, perception::Rgb{40, 80, 160}});
+  scene.Add(bullet::TableRenderMesh(config.table));
+  if (with_bin) scene.Add(bullet::BinRenderMesh(config.bin));
   for (const SceneLabeler::Part& p : parts) scene.Add(rendering::RenderMesh{p.type->visual_mesh, p.id, p.type->color});
   return scene;
 }
@@ -52,13 +35,9 @@ std::string FrameId(int i) {
   return os.str();
 }
 
-// A stable per-name number for seeds (FNV-1a), so a part's data does not depend on which other
-// parts are generated.
-std::uint64_t NameHash(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
+// A stable per-name number for seeds, so a part's data does not depend on which other parts are
+// generated.
+std::uint64_t NameHash(const std::string& s) { return Fnv1a64(s); }
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tracepick/common/frames.h"
 #include "tracepick/common/random_generator.h"
 #include "tracepick/plants/bullet/suction_seal.h"
 
@@ -39,13 +40,8 @@ bool RayHitsMesh(const TriangleMesh& mesh, const Eigen::Vector3d& o, const Eigen
 
 // A pad frame D at the contact p with +z_D = -n (into the part).
 Eigen::Isometry3d PadFrame(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
-  const Eigen::Vector3d z = -n;
-  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d x = (helper - helper.dot(z) * z).normalized();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(0) = x;
-  X.linear().col(1) = z.cross(x);
-  X.linear().col(2) = z;
+  X.linear() = RotationWithZAxis(-n);
   X.translation() = p;
   return X;
 }

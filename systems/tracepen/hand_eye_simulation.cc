@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "tracepick/common/frames.h"
 #include "tracepick/common/random_generator.h"
 #include "tracepick/perception/calibration/rigid_registration.h"
 #include "tracepick/plants/rendering/depth_renderer.h"
@@ -63,11 +64,7 @@ HandEyeSimResult SimulateHandEyeCalibration(const HandEyeSimConfig& config) {
   // Start pose: above the board centre along its front normal, optical axis (z) towards it.
   Eigen::Isometry3d X_RC0 = Eigen::Isometry3d::Identity();
   const Eigen::Vector3d z = -normal_R.normalized();
-  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d x = (helper - helper.dot(z) * z).normalized();
-  X_RC0.linear().col(0) = x;
-  X_RC0.linear().col(1) = z.cross(x);
-  X_RC0.linear().col(2) = z;
+  X_RC0.linear() = RotationWithZAxis(z);
   X_RC0.translation() = centre_R - config.distance_m * z;
   RandomGenerator rng(config.seed);
   HandEyeSimResult result;

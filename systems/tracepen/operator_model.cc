@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tracepick/common/frames.h"
 #include "tracepick/systems/tracepen/pen_types.h"
 
 namespace tracepick::tracepen {
@@ -242,9 +243,8 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
       (X_RO.linear() * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]))
           .normalized();
   // Human placement error in the tangent plane.
-  const Eigen::Vector3d helper = std::abs(n_R.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d t1 = (helper - helper.dot(n_R) * n_R).normalized();
-  const Eigen::Vector3d t2 = n_R.cross(t1);
+  const Eigen::Matrix3d tangents = RotationWithZAxis(n_R);
+  const Eigen::Vector3d t1 = tangents.col(0), t2 = tangents.col(1);
   const double g1 = rng->Gaussian(), g2 = rng->Gaussian();
   out.p_R_intended = best_point;
   out.p_R_touched = best_point + config_.placement_sigma_m * (g1 * t1 + g2 * t2);

@@ -48,6 +48,7 @@ add_subdirectory(common)
 add_subdirectory(systems)
 add_subdirectory(perception)
 add_subdirectory(plants)
+add_subdirectory(diagrams)
 
 # Before the subdirectories, so examples can register their own smoke tests.
 if(TRACEPICK_BUILD_TESTS)

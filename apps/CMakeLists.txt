@@ -14,6 +14,8 @@ add_library(tracepick_cli_lib STATIC
   tracepick/evaluate_command.cc
   tracepick/graphviz_render.cc
   tracepick/progress_bar.cc
+  tracepick/simulate_command.cc
+  tracepick/simulate_report.cc
   tracepick/statistics.cc
   tracepick/train_command.cc
   tracepick/version.cc)
@@ -22,6 +24,7 @@ target_link_libraries(tracepick_cli_lib
 # train / evaluate: the FCN library, and OpenCV for the loss plot and overlay PNGs.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(tracepick_cli_lib PUBLIC tracepick_fcn PRIVATE ${OpenCV_LIBS})
+target_link_libraries(tracepick_cli_lib PUBLIC tracepick_diagrams)
 # dataset generate: scenes settled in the Bullet plant, labels from geometry.
 target_link_libraries(tracepick_cli_lib PUBLIC tracepick_synthetic)
 target_compile_definitions(tracepick_cli_lib PRIVATE

@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 # One Google Benchmark program per layer: <layer>_benchmarks.cc, linked to the library it measures.
-foreach(program framework_benchmarks kinematics_benchmarks trajectory_benchmarks ik_benchmarks collision_benchmarks pose_solver_benchmarks planner_benchmarks rendering_benchmarks)
+foreach(program framework_benchmarks kinematics_benchmarks trajectory_benchmarks ik_benchmarks collision_benchmarks pose_solver_benchmarks planner_benchmarks rendering_benchmarks proposer_benchmarks)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${program}.cc")
     add_executable(${program} ${program}.cc)
     target_link_libraries(${program} PRIVATE tracepick benchmark::benchmark)
@@ -27,4 +27,8 @@ endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/dataset_benchmarks.cc" AND TARGET tracepick_synthetic)
   add_executable(dataset_benchmarks dataset_benchmarks.cc)
   target_link_libraries(dataset_benchmarks PRIVATE tracepick_synthetic benchmark::benchmark)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/simulate_benchmarks.cc" AND TARGET tracepick_diagrams)
+  add_executable(simulate_benchmarks simulate_benchmarks.cc)
+  target_link_libraries(simulate_benchmarks PRIVATE tracepick_diagrams benchmark::benchmark)
 endif()

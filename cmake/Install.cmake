@@ -23,11 +23,11 @@ install(TARGETS ${_tracepick_install_targets}
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
   INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 
-# Optional component libraries (tracepick::bullet, ::synthetic, ::fcn, ::hardware), each in
+# Optional component libraries (tracepick::bullet, ::synthetic, ::fcn, ::hardware, ::diagrams), each in
 # its own export set, so a consumer needs Bullet, libtorch or libmodbus/Aravis only when it asks
 # for that component.
 set(TRACEPICK_COMPONENT_LIBRARIES)
-foreach(_comp IN ITEMS bullet synthetic fcn hardware)
+foreach(_comp IN ITEMS bullet synthetic fcn hardware diagrams)
   if(TARGET tracepick_${_comp})
     set_target_properties(tracepick_${_comp} PROPERTIES EXPORT_NAME ${_comp})
     install(TARGETS tracepick_${_comp}

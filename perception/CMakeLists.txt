@@ -11,3 +11,4 @@ add_subdirectory(labels)
 # The FCN in libtorch: its own library, tracepick::fcn, so <torch/torch.h> stays out of the core.
 add_subdirectory(fcn)
 add_subdirectory(calibration)
+add_subdirectory(proposers)

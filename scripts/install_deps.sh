@@ -38,6 +38,7 @@ PACKAGES=(
   nlohmann-json3-dev   # JSON
   libcli11-dev         # command-line parsing for apps/
   graphviz             # dot, to render diagram graphs
+  chromium             # headless browser: screenshot test of the simulate report (tests/apps)
 )
 
 log() { printf '[install_deps] %s\n' "$*"; }

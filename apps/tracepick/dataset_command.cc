@@ -1,5 +1,9 @@
 #include "tracepick/apps/tracepick/dataset_command.h"
 
+#include <cmath>
+#include <sstream>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "tracepick/apps/tracepick/progress_bar.h"
@@ -42,7 +46,8 @@ CLI::App* AddDatasetGenerateCommand(CLI::App* parent, GenerateDatasetOptions* op
   CLI::App* gen = dataset->add_subcommand(
       "generate",
       "Generate a labelled dataset from a part catalogue: parts settled on the table in the Bullet plant, "
-      "a dome of camera views, suction labels (L/M/S) computed from the part geometry");
+      "a dome of camera views, suction labels (L/M/S) and antipodal jaw grasps (graspO) computed from the part "
+      "geometry");
   gen->add_option("--parts", options->parts, "Part catalogue YAML (default: the five thesis parts)")->type_name("CATALOGUE");
   gen->add_option("--out", options->out, "Dataset folder (created; finished frames are kept: a rerun resumes)")
       ->type_name("DIR")
@@ -57,6 +62,47 @@ CLI::App* AddDatasetGenerateCommand(CLI::App* parent, GenerateDatasetOptions* op
   gen->add_option("--width", options->width, "Image width (px); the D435i 640x480 depth intrinsics are scaled")
       ->check(CLI::Range(16, 4096));
   gen->add_option("--height", options->height, "Image height (px)")->check(CLI::Range(16, 4096));
+  // The pick looks straight down from ~0.45 m: these let the views match that.
+  const synthetic::GeneratorOptions defaults;
+  const double deg = 180.0 / M_PI;
+  const auto num = [](double v) {
+    std::ostringstream os;
+    os << std::round(v * 1000.0) / 1000.0;
+    return os.str();
+  };
+  gen->add_option("--dome-radius", options->dome_radius,
+                  "Table scenes: dome radius in m (a = b = c), camera distance to the part (default " +
+                      num(defaults.dome.a) + ")")
+      ->check(CLI::Range(0.05, 5.0));
+  gen->add_option("--zenith-min", options->zenith_min_deg,
+                  "Table scenes: smallest dome zenith angle in degrees (0 = straight down; default " +
+                      num(defaults.dome.zenith_min * deg) + ")")
+      ->check(CLI::Range(0.0, 180.0));
+  gen->add_option("--zenith-max", options->zenith_max_deg,
+                  "Table scenes: largest dome zenith angle in degrees (default " +
+                      num(defaults.dome.zenith_max * deg) + ")")
+      ->check(CLI::Range(0.0, 180.0));
+  gen->add_option("--bin-dome-radius", options->bin_dome_radius,
+                  "Bin scenes: dome radius in m around the bin floor centre (default " +
+                      num(defaults.bin_dome.a) + ")")
+      ->check(CLI::Range(0.05, 5.0));
+  gen->add_option("--bin-zenith-min", options->bin_zenith_min_deg,
+                  "Bin scenes: smallest dome zenith angle in degrees (default " +
+                      num(defaults.bin_dome.zenith_min * deg) + ")")
+      ->check(CLI::Range(0.0, 180.0));
+  gen->add_option("--bin-zenith-max", options->bin_zenith_max_deg,
+                  "Bin scenes: largest dome zenith angle in degrees (default " +
+                      num(defaults.bin_dome.zenith_max * deg) + ")")
+      ->check(CLI::Range(0.0, 180.0));
+  gen->add_option("--labels-per-pad", options->labels_per_pad,
+                  "Best-ranked visible suction labels kept per pad size and part in a frame (default " +
+                      num(defaults.projection.max_points_per_pad) +
+                      "; training makes one crop per label)")
+      ->check(CLI::Range(0, 10000));
+  gen->add_option("--grasps-per-part", options->grasps_per_part,
+                  "Best-ranked free antipodal jaw grasps (graspO lines) kept per part in a frame (default " +
+                      num(defaults.grasp_projection.max_grasps) + "; 0 = no grasp labels)")
+      ->check(CLI::Range(0, 10000));
   return gen;
 }
 
@@ -71,6 +117,15 @@ int RunDatasetGenerate(const GenerateDatasetOptions& options, std::ostream& out,
   g.noise = options.noise;
   g.bin_scenes = options.bin_scenes;
   g.bin_parts = options.bin_parts;
+  const double rad = M_PI / 180.0;
+  if (options.dome_radius > 0) g.dome.a = g.dome.b = g.dome.c = options.dome_radius;
+  if (options.zenith_min_deg >= 0) g.dome.zenith_min = options.zenith_min_deg * rad;
+  if (options.zenith_max_deg >= 0) g.dome.zenith_max = options.zenith_max_deg * rad;
+  if (options.bin_dome_radius > 0) g.bin_dome.a = g.bin_dome.b = g.bin_dome.c = options.bin_dome_radius;
+  if (options.bin_zenith_min_deg >= 0) g.bin_dome.zenith_min = options.bin_zenith_min_deg * rad;
+  if (options.bin_zenith_max_deg >= 0) g.bin_dome.zenith_max = options.bin_zenith_max_deg * rad;
+  if (options.labels_per_pad >= 0) g.projection.max_points_per_pad = options.labels_per_pad;
+  if (options.grasps_per_part >= 0) g.grasp_projection.max_grasps = options.grasps_per_part;
   const perception::CameraIntrinsics d435 = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
   const double sx = options.width / 640.0, sy = options.height / 480.0;
   g.intrinsics = perception::CameraIntrinsics(options.width, options.height, d435.fx() * sx, d435.fy() * sy,

@@ -39,6 +39,15 @@ struct GenerateDatasetOptions {
   bool noise{false};  ///< RealSense depth noise on the saved depth
   int width{640};
   int height{480};
+  // Dome geometry (thesis eq. 3.1-3.3, a = b = c = radius); negative = the generator's default.
+  double dome_radius{-1.0};       ///< m, table scenes (around the settled part)
+  double zenith_min_deg{-1.0};
+  double zenith_max_deg{-1.0};
+  double bin_dome_radius{-1.0};   ///< m, bin scenes (around the bin floor centre)
+  double bin_zenith_min_deg{-1.0};
+  double bin_zenith_max_deg{-1.0};
+  int labels_per_pad{-1};         ///< best visible labels kept per pad and part in a frame; < 0 = default
+  int grasps_per_part{-1};        ///< best free jaw grasps (graspO) kept per part in a frame; 0 = none, < 0 = default
 };
 
 /// Adds `generate` under the `dataset` subcommand AddDatasetCommand made (call that first):

@@ -17,6 +17,7 @@
 #include "tracepick/apps/tracepick/diagram_command.h"
 #include "tracepick/apps/tracepick/evaluate_command.h"
 #include "tracepick/apps/tracepick/progress_bar.h"
+#include "tracepick/apps/tracepick/simulate_command.h"
 #include "tracepick/apps/tracepick/train_command.h"
 #include "tracepick/apps/tracepick/version.h"
 #include "tracepick/perception/fcn/torch_runtime.h"
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   CLI::App* evaluate = AddEvaluateCommand(&app, &evaluate_options);
   CalibrateOptions calibrate_options;
   CLI::App* calibrate = AddCalibrateCommand(&app, &calibrate_options);
+  SimulateOptions simulate_options;
+  CLI::App* simulate = AddSimulateCommand(&app, &simulate_options);
   AddVersionCommand(&app);
 
   // The top level takes no option values, so the first word that is not an option names the
@@ -99,6 +102,12 @@ int main(int argc, char** argv) {
     if (evaluate->parsed()) {
       command = "tracepick evaluate";
       return RunEvaluate(evaluate_options, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
+    }
+    if (simulate->parsed()) {
+      command = "tracepick simulate";
+      std::string line = "tracepick";
+      for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+      return RunSimulate(simulate_options, line, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
     }
     if (calibrate->parsed()) {
       command = "tracepick calibrate";

@@ -91,7 +91,8 @@ void ProgressBar::Finish(double elapsed_s) {
 
 void ProgressBar::Print(std::int64_t done, double elapsed_s) {
   const std::string prefix = options_.label.empty() ? "" : options_.label + " ";
-  const std::string line = prefix + FormatProgress(done, total_, elapsed_s, options_.bar_width, options_.unit);
+  std::string line = prefix + FormatProgress(done, total_, elapsed_s, options_.bar_width, options_.unit);
+  if (!status_.empty()) line += "  " + status_;
   if (options_.interactive) {
     *out_ << "\r" << line << "\x1b[K";  // clear what a longer previous line left
   } else {

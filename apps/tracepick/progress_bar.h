@@ -47,6 +47,8 @@ class ProgressBar {
   void Finish(double elapsed_s);
 
   double elapsed_s() const;
+  /// Text shown after the ETA from the next redraw on (e.g. "success 97.0 %").
+  void set_status(std::string status) { status_ = std::move(status); }
 
  private:
   void Print(std::int64_t done, double elapsed_s);
@@ -60,6 +62,7 @@ class ProgressBar {
   int last_decile_{-1};
   bool printed_final_{false};
   bool finished_{false};
+  std::string status_;
 };
 
 }  // namespace tracepick::apps

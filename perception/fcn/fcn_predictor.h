@@ -9,36 +9,15 @@
 #include "tracepick/perception/depth_image.h"
 #include "tracepick/perception/fcn/fcn_network.h"
 #include "tracepick/perception/float_image.h"
+#include "tracepick/perception/grasp_candidates.h"
 #include "tracepick/perception/labels/preprocessing.h"
 
 namespace tracepick::perception {
 
-/// A suction proposal in full-image pixels: where the pad centre goes, and the network's quality
-/// (smoothed) there. found == false when there was no suction model or no prediction.
-struct SuctionCandidate {
-  bool found{false};
-  double u{0.0};
-  double v{0.0};
-  double quality{0.0};
-};
-
-/// A parallel-jaw proposal in full-image pixels: the jaw centre, the image-plane angle theta of
-/// the closing direction (GraspRectangle convention, [-pi/2, pi/2)), the opening width in px
-/// (from the width channel) and the quality there.
-struct GraspCandidate {
-  bool found{false};
-  double u{0.0};
-  double v{0.0};
-  double theta{0.0};
-  double width_px{0.0};
-  double quality{0.0};
-};
-
-/// The top-k local maxima of each quality map, best first (the best is the first entry).
-struct FcnCandidates {
-  std::vector<SuctionCandidate> suction;
-  std::vector<GraspCandidate> grasp;
-};
+/// The candidates live in the torch-free proposer contract (grasp_candidates.h); the FCN's name
+/// for them stays. Here each list holds the top-k local maxima of a smoothed quality map, the
+/// quality is the smoothed network output and width_px comes from the width channel.
+using FcnCandidates = GraspCandidates;
 
 /// The smoothed network outputs in crop pixels (for visualization) and where the crop lies in
 /// the full image. A map is empty (0 x 0) when its model is absent.

@@ -4,6 +4,7 @@
 add_library(tracepick_synthetic
   dataset_generator.cc
   dome_poses.cc
+  grasp_labels.cc
   suction_labels.cc)
 add_library(tracepick::synthetic ALIAS tracepick_synthetic)
 target_link_libraries(tracepick_synthetic PUBLIC tracepick_bullet)

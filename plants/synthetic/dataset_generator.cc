@@ -53,6 +53,8 @@ void GeneratorOptions::Validate() const {
   dome.Validate();
   bin_dome.Validate();
   suction.Validate();
+  grasp.Validate();
+  grasp_projection.Validate();
   if (projection.max_points_per_pad < 0 || !(projection.depth_tolerance > 0)) {
     throw std::invalid_argument("GeneratorOptions: projection: max_points_per_pad must be >= 0 and depth_tolerance > 0");
   }
@@ -73,8 +75,12 @@ std::vector<Eigen::Isometry3d> DomeFor(const GeneratorOptions& options, const Ei
   return DomeFor(options.dome, options.views, centre);
 }
 
-SceneLabeler::SceneLabeler(const bullet::CellConfig& config, std::vector<Part> parts, bool with_bin)
-    : parts_(std::move(parts)), renderer_(MakeScene(config, parts_, with_bin)) {
+SceneLabeler::SceneLabeler(const bullet::CellConfig& config, std::vector<Part> parts, bool with_bin,
+                           const GraspLabelParams& jaw, const GraspProjectionParams& grasp_projection)
+    : parts_(std::move(parts)),
+      jaw_(jaw),
+      grasp_projection_(grasp_projection),
+      renderer_(MakeScene(config, parts_, with_bin)) {
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.translation() = Eigen::Vector3d(config.table.centre_xy.x(), config.table.centre_xy.y(), -config.table.size.z() / 2);
   poses_.push_back(X_WT);
@@ -95,6 +101,12 @@ LabeledFrame SceneLabeler::Label(const Eigen::Isometry3d& X_WC, const perception
   for (const Part& p : parts_) {
     std::vector<perception::LabelMeShape> shapes =
         ProjectSuctionLabels(*p.labels, p.id, p.X_WP, X_WC, K, rendered.depth, rendered.labels, projection);
+    for (perception::LabelMeShape& s : shapes) frame.labels.shapes.push_back(std::move(s));
+  }
+  for (const Part& p : parts_) {
+    if (p.grasps == nullptr || grasp_projection_.max_grasps == 0) continue;
+    std::vector<perception::LabelMeShape> shapes = ProjectGraspLabels(
+        *p.grasps, jaw_, p.id, p.X_WP, X_WC, K, rendered.depth, rendered.labels, grasp_projection_);
     for (perception::LabelMeShape& s : shapes) frame.labels.shapes.push_back(std::move(s));
   }
   if (noise) {
@@ -194,10 +206,27 @@ GeneratorSummary GenerateDataset(const parts::PartCatalogue& catalogue, const Ge
 
   // Labels once per part, in P (seeded by the part's name, so adding parts changes nothing).
   std::map<std::string, PartSuctionLabels> labels;
+  std::map<std::string, PartGraspLabels> grasps;
   std::map<std::string, std::shared_ptr<const parts::PartType>> types;
+  const bool with_grasps = options.grasp_projection.max_grasps > 0;
   for (const std::string& name : names) {
     const parts::PartType& type = catalogue.Get(name);
     types[name] = std::make_shared<const parts::PartType>(type);
+    if (with_grasps) {
+      GraspLabelParams jaw = options.grasp;
+      jaw.seed = DeriveSeed(options.seed, NameHash(name) + 1u);
+      try {
+        grasps[name] = ComputeGraspLabels(type, jaw);
+        if (grasps[name].pairs.empty()) {
+          run.summary.problems.push_back(name + ": no antipodal grasp fits the jaw (" +
+                                         std::to_string(grasps[name].too_wide) + " of " +
+                                         std::to_string(grasps[name].sampled) + " sampled spans too wide)");
+        }
+      } catch (const std::exception& e) {
+        run.summary.problems.push_back(name + ": grasp labels failed: " + e.what());
+        grasps[name] = PartGraspLabels{name, {}, 0, 0, 0};
+      }
+    }
     SuctionLabelParams suction = options.suction;
     suction.seed = DeriveSeed(options.seed, NameHash(name));
     try {
@@ -230,7 +259,9 @@ GeneratorSummary GenerateDataset(const parts::PartCatalogue& catalogue, const Ge
         continue;
       }
       const Eigen::Isometry3d X_WP = scene.parts.at(0).X_WP;
-      const SceneLabeler labeler(config, {SceneLabeler::Part{1, X_WP, &part_labels, types.at(name).get()}});
+      const PartGraspLabels* part_grasps = with_grasps ? &grasps.at(name) : nullptr;
+      const SceneLabeler labeler(config, {SceneLabeler::Part{1, X_WP, &part_labels, types.at(name).get(), part_grasps}},
+                                 false, options.grasp, options.grasp_projection);
       run.WriteRecording(rec, what, labeler, DomeFor(options, X_WP.translation()), scene_seed, name,
                          !part_labels.points.empty());
     }
@@ -255,9 +286,10 @@ GeneratorSummary GenerateDataset(const parts::PartCatalogue& catalogue, const Ge
     }
     std::vector<SceneLabeler::Part> parts;
     for (const bullet::PartInstance& p : scene.parts) {
-      parts.push_back(SceneLabeler::Part{p.id, p.X_WP, &labels.at(p.type->name), types.at(p.type->name).get()});
+      parts.push_back(SceneLabeler::Part{p.id, p.X_WP, &labels.at(p.type->name), types.at(p.type->name).get(),
+                                         with_grasps ? &grasps.at(p.type->name) : nullptr});
     }
-    const SceneLabeler labeler(config, std::move(parts), /*with_bin=*/true);
+    const SceneLabeler labeler(config, std::move(parts), /*with_bin=*/true, options.grasp, options.grasp_projection);
     run.WriteRecording(rec, what, labeler, DomeFor(options.bin_dome, options.views, config.bin.X_RB.translation()),
                        scene_seed, "bin", true);
   }

@@ -17,6 +17,7 @@
 #include "tracepick/plants/rendering/depth_noise.h"
 #include "tracepick/plants/rendering/depth_renderer.h"
 #include "tracepick/plants/synthetic/dome_poses.h"
+#include "tracepick/plants/synthetic/grasp_labels.h"
 #include "tracepick/plants/synthetic/suction_labels.h"
 
 namespace tracepick::synthetic {
@@ -44,9 +45,14 @@ struct GeneratorOptions {
   DomeParams bin_dome{0.65, 0.65, 0.65, Eigen::Vector3d::Zero(), 10.0 * M_PI / 180.0, 30.0 * M_PI / 180.0, 3, 0.0, 2.0 * M_PI, 8};
   SuctionLabelParams suction;
   ProjectionParams projection;
+  /// Antipodal parallel-jaw (graspO) labels, computed once per part like the suction labels and
+  /// reprojected per view with the finger clearance test (grasp_labels.h); off when
+  /// grasp_projection.max_grasps == 0.
+  GraspLabelParams grasp;
+  GraspProjectionParams grasp_projection;
 
   /// Throws std::invalid_argument naming the field: empty out, scenes / views < 1, bin_scenes < 0,
-  /// bin_parts < 1, invalid dome or suction params.
+  /// bin_parts < 1, invalid dome, suction or grasp params.
   void Validate() const;
 };
 
@@ -72,15 +78,21 @@ class SceneLabeler {
     Eigen::Isometry3d X_WP;
     const PartSuctionLabels* labels;  ///< not owned, must outlive the labeler
     const parts::PartType* type;
+    const PartGraspLabels* grasps{nullptr};  ///< not owned; null: no grasp labels for this part
   };
-  SceneLabeler(const bullet::CellConfig& config, std::vector<Part> parts, bool with_bin = false);
-  /// Renders at X_WC, labels visible suction points, writes the frame's LabelMe (imagePath from
-  /// `id`). `noise_seed` seeds the depth noise when `noise` is set.
+  /// `jaw` and `grasp_projection` are used for the parts that have grasp labels.
+  SceneLabeler(const bullet::CellConfig& config, std::vector<Part> parts, bool with_bin = false,
+               const GraspLabelParams& jaw = {}, const GraspProjectionParams& grasp_projection = {});
+  /// Renders at X_WC, labels visible suction points (and free antipodal grasps of the parts that
+  /// have grasp labels), writes the frame's LabelMe (imagePath from `id`). `noise_seed` seeds the
+  /// depth noise when `noise` is set.
   LabeledFrame Label(const Eigen::Isometry3d& X_WC, const perception::CameraIntrinsics& K, const std::string& id,
                      bool noise, std::uint64_t noise_seed, const ProjectionParams& projection) const;
 
  private:
   std::vector<Part> parts_;
+  GraspLabelParams jaw_;
+  GraspProjectionParams grasp_projection_;
   rendering::DepthRenderer renderer_;
   std::vector<Eigen::Isometry3d> poses_;
 };
@@ -89,7 +101,7 @@ struct GeneratorSummary {
   int frames_written{0};
   int frames_skipped{0};  ///< label file already there (resumed)
   int scenes{0};
-  std::map<std::string, int> suction_labels;  ///< written shapes per "part/suctionL" etc.
+  std::map<std::string, int> suction_labels;  ///< written shapes per "part/suctionL" etc. (and "part/graspO")
   std::vector<std::string> problems;         ///< per part / scene, e.g. "motor: no suctionS point"
 };
 

@@ -25,6 +25,9 @@ struct JointMotionRequest {
   motion::ProfileType profile{motion::ProfileType::kTrapezoidal};
   motion::Synchronization synchronization{motion::Synchronization::kTime};
   bool follow_path{false};
+  /// Slows the motion down uniformly, in (0, 1]: velocity limits x s, acceleration x s^2 and jerk
+  /// x s^3 (the same path, s times slower), e.g. for a gentle approach to a part.
+  double speed_scale{1.0};
 };
 
 /// What a TrajectoryBlock reports about the last request it saw.

@@ -79,6 +79,9 @@ std::string TrajectoryBlock::Validate(const JointMotionRequest& request) const {
       }
     }
   }
+  if (!(request.speed_scale > 0.0 && request.speed_scale <= 1.0)) {
+    return "speed_scale " + Number(request.speed_scale) + " is outside (0, 1]";
+  }
   if (request.follow_path && request.profile != motion::ProfileType::kTrapezoidal) {
     return "a followed path (follow_path) is timed with a trapezoidal profile only";
   }
@@ -121,11 +124,18 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
     waypoints.push_back(start);
     waypoints.insert(waypoints.end(), request->waypoints.begin(), request->waypoints.end());
     try {
+      motion::KinematicLimits limits = limits_;
+      if (request->speed_scale != 1.0) {
+        const double s = request->speed_scale;
+        limits.max_velocity *= s;
+        limits.max_acceleration *= s * s;
+        if (limits.has_jerk()) limits.max_jerk *= s * s * s;
+      }
       if (request->follow_path) {
-        motion.path.emplace(waypoints, limits_);
+        motion.path.emplace(waypoints, limits);
         motion.trajectory = motion::JointTrajectory();
       } else {
-        motion.trajectory = motion::PlanPath(waypoints, limits_, request->profile, request->synchronization);
+        motion.trajectory = motion::PlanPath(waypoints, limits, request->profile, request->synchronization);
         motion.path.reset();
       }
     } catch (const std::logic_error& e) {

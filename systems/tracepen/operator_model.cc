@@ -123,15 +123,34 @@ const OperatorModel::TypeMesh* OperatorModel::Choose(const plants::PartPoses& pa
   const plants::PartPose* chosen = nullptr;
   switch (config_.policy) {
     case TargetPolicy::kTopmost: {
+      // The highest part that shows a face the pen can touch (a person skips a part standing
+      // on its edge and touches the next one down).
+      const double cos_tilt = std::cos(config_.max_tilt_rad);
+      const auto faces_up = [&](const plants::PartPose* p) {
+        const TriangleMesh& mesh = types_.at(p->type).mesh;
+        for (const Eigen::Vector3i& t : mesh.triangles) {
+          const Eigen::Vector3d n =
+              (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+          if (n.norm() > 0.0 && (p->X_RP.linear() * n).normalized().z() >= cos_tilt) return true;
+        }
+        return false;
+      };
       double best = -std::numeric_limits<double>::infinity();
+      double best_any = best;
+      const plants::PartPose* highest = nullptr;
       for (const auto* p : known) {
         double top = -std::numeric_limits<double>::infinity();
         for (const auto& v : types_.at(p->type).mesh.vertices) top = std::max(top, (p->X_RP * v).z());
-        if (top > best) {
+        if (top > best_any) {
+          best_any = top;
+          highest = p;
+        }
+        if (top > best && faces_up(p)) {
           best = top;
           chosen = p;
         }
       }
+      if (!chosen) chosen = highest;  // none faces up: Touch says so for the highest
       break;
     }
     case TargetPolicy::kRandom: {

@@ -17,7 +17,7 @@ namespace tracepick::tracepen {
 
 /// Which part the simulated operator touches.
 enum class TargetPolicy {
-  kTopmost,  ///< the part whose highest point is highest (what a person reaches first)
+  kTopmost,  ///< the highest part (highest point) with a face up to touch: what a person reaches first
   kRandom,   ///< uniform over the parts that have a mesh
   kNamed,    ///< the part with `named_id`, or else the lowest-id part of type `named_type`
 };

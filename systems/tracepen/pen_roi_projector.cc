@@ -20,6 +20,13 @@ PenRoiProjector::PenRoiProjector(const Eigen::Isometry3d& X_RP) : X_RP_(X_RP) {
   DeclareAbstractInputPort("X_RC", Eigen::Isometry3d::Identity());
   DeclareAbstractInputPort("intrinsics", perception::CameraIntrinsics::RealSenseD435iDepth640x480());
   DeclareAbstractOutputPort("roi", &PenRoiProjector::CalcRoi, {all_input_ports_ticket()});
+  DeclareVectorOutputPort("roi_center", 2, &PenRoiProjector::CalcRoiCenter, {all_input_ports_ticket()});
+}
+
+void PenRoiProjector::CalcRoiCenter(const systems::Context& context, Eigen::VectorXd* uv) const {
+  PenRoi roi;
+  CalcRoi(context, &roi);
+  *uv = roi.uv;
 }
 
 void PenRoiProjector::CalcRoi(const systems::Context& context, PenRoi* roi) const {

@@ -24,8 +24,9 @@ Eigen::Isometry3d CameraPoseFromFlange(const Eigen::Isometry3d& X_RE, const Eige
 ///
 ///   X_PT (Eigen::Isometry3d)                  ──▶ ┌─────────────────┐
 ///   X_RC (Eigen::Isometry3d)                  ──▶ │ PenRoiProjector │ ──▶ roi (PenRoi)
-///   intrinsics (perception::CameraIntrinsics) ──▶ └─────────────────┘
+///   intrinsics (perception::CameraIntrinsics) ──▶ └─────────────────┘ ──▶ roi_center (vector 2: u, v)
 ///
+/// roi_center is roi.uv as a vector, the grasp proposers' ROI input (perception/grasp_candidates.h).
 /// X_RP is the pen calibration (a constructor argument). Direct feedthrough from all inputs;
 /// a non-rigid X_RC or non-finite pose throws std::invalid_argument naming this block.
 class PenRoiProjector final : public systems::LeafSystem {
@@ -35,6 +36,7 @@ class PenRoiProjector final : public systems::LeafSystem {
 
  private:
   void CalcRoi(const systems::Context& context, PenRoi* roi) const;
+  void CalcRoiCenter(const systems::Context& context, Eigen::VectorXd* uv) const;
   Eigen::Isometry3d X_RP_;
 };
 

@@ -15,3 +15,15 @@ target_compile_definitions(cli_test PRIVATE
   TRACEPICK_EXPECTED_VERSION="${PROJECT_VERSION}"
   TRACEPICK_SERVO_YAML="${PROJECT_SOURCE_DIR}/examples/servo/servo.yaml")
 add_dependencies(cli_test tracepick_cli)
+
+# The simulate report (HTML, annotated depth PNGs), screenshotted in headless Chromium. Not
+# through tracepick_add_test, to give its tests an explicit ctest TIMEOUT: Chromium takes several
+# seconds to start on a loaded 2-core machine, and a hung browser must not stall CI.
+find_program(TRACEPICK_CHROMIUM NAMES chromium chromium-browser
+  DOC "Chromium for the report screenshot test (scripts/install_deps.sh installs it)")
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_executable(simulate_report_test simulate_report_test.cc)
+target_link_libraries(simulate_report_test PRIVATE
+  tracepick_cli_lib tracepick tracepick_testing GTest::gtest_main ${OpenCV_LIBS})
+target_compile_definitions(simulate_report_test PRIVATE TRACEPICK_CHROMIUM="${TRACEPICK_CHROMIUM}")
+gtest_discover_tests(simulate_report_test TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -78,7 +78,7 @@ TEST_F(CliTest, HelpExitsZeroAndListsTheSubcommands) {
 }
 
 TEST_F(CliTest, EverySubcommandHasHelp) {
-  for (const char* sub : {"demo", "diagram", "version"}) {
+  for (const char* sub : {"demo", "diagram", "simulate", "version"}) {
     const Outcome run = Tracepick({sub, "--help"});
     EXPECT_EQ(run.exit_code, 0) << sub << ": " << run.err;
     EXPECT_NE(run.out.find(std::string("tracepick ") + sub), std::string::npos) << run.out;
@@ -279,3 +279,82 @@ TEST_F(CliTest, WithoutGraphvizSvgFailsClearlyAndTheDemoSkipsIt) {
 }
 
 }  // namespace
+
+// `tracepick simulate` end to end on a tiny scenario: the contract's files, resuming, replaying
+// one trial from its seed, thread independence, and a bad config failing before any trial.
+class SimulateCliTest : public CliTest {
+ protected:
+  fs::path TinyConfig() const {
+    const fs::path config = dir_ / "tiny.yaml";
+    std::ofstream(config) << "policy: pen\nscene: {parts_per_bin: 2, pool: 1, mix: [baseplate, housing]}\n"
+                             "trial: {timeout_s: 30}\n";
+    return config;
+  }
+  static std::vector<nlohmann::json> Lines(const std::string& text) {
+    std::vector<nlohmann::json> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+    }
+    return lines;
+  }
+};
+
+TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
+  const std::string out = (dir_ / "run").string();
+  const Outcome run = Tracepick({"simulate", "--config", TinyConfig().string(), "--trials", "2", "--threads", "2",
+                                 "--seed", "5", "--out", out, "--images", "1"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto trials = Lines(ReadFile(fs::path(out) / "trials.jsonl"));
+  ASSERT_EQ(trials.size(), 2u);
+  for (const auto& t : trials) {
+    for (const char* key : {"trial", "seed", "part", "gripper", "success", "cause", "cycle_time_s", "predicted_point",
+                            "true_point", "pen_point"}) {
+      EXPECT_TRUE(t.contains(key)) << key << " missing in " << t.dump();
+    }
+    EXPECT_EQ(t["success"].get<bool>(), t["cause"] == "ok") << t.dump();
+    EXPECT_GT(t["cycle_time_s"].get<double>(), 0.0);
+  }
+  const auto summary = nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"));
+  EXPECT_EQ(summary["trials"], 2);
+  EXPECT_EQ(summary["policy"], "pen");
+  EXPECT_EQ(summary["seed"], 5);
+  for (const char* key : {"successes", "success_rate", "success_rate_ci95", "mpph", "mean_cycle_time_s", "mtbf_picks",
+                          "per_part", "failures", "grippers", "version"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  const std::string html = ReadFile(fs::path(out) / "report.html");
+  EXPECT_NE(html.find("<html"), std::string::npos);
+  EXPECT_NE(run.err.find("success"), std::string::npos) << run.err;  // the progress line
+
+  // A rerun with the same folder resumes: nothing new is appended.
+  const Outcome again = Tracepick({"simulate", "--config", TinyConfig().string(), "--trials", "2", "--seed", "5",
+                                   "--out", out});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("resuming"), std::string::npos) << again.err;
+  EXPECT_EQ(Lines(ReadFile(fs::path(out) / "trials.jsonl")).size(), 2u);
+
+  // --trial 1 alone gives the same record (one thread, no run around it).
+  const Outcome replay = Tracepick({"simulate", "--config", TinyConfig().string(), "--seed", "5", "--trial", "1"});
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const auto replayed = Lines(replay.out);
+  ASSERT_EQ(replayed.size(), 1u);
+  const auto& original = trials[0]["trial"] == 1 ? trials[0] : trials[1];
+  nlohmann::json a = original, b = replayed[0];
+  a.erase("image");
+  b.erase("image");
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(SimulateCliTest, ABadConfigFailsBeforeAnyTrial) {
+  const fs::path config = dir_ / "bad.yaml";
+  std::ofstream(config) << "scene: {parts_per_bin: 2, pools: 1}\n";
+  const Outcome run = Tracepick({"simulate", "--config", config.string(), "--out", (dir_ / "x").string()});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("scene.pools"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("unknown key"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x" / "trials.jsonl"));
+  const Outcome policy = Tracepick({"simulate", "--policy", "magic", "--out", (dir_ / "y").string()});
+  EXPECT_EQ(policy.exit_code, 1);
+  EXPECT_NE(policy.err.find("unknown policy 'magic'"), std::string::npos) << policy.err;
+}

@@ -59,6 +59,14 @@ TEST(ProgressBarTest, FinishReportsAnUnfinishedBatchOnce) {
   EXPECT_EQ(out.str(), "[----]   5/100   5.0%  5.0 trials/s  ETA 0:00:19\n");
 }
 
+TEST(ProgressBarTest, ShowsTheStatusAfterTheEta) {
+  std::ostringstream out;
+  ProgressBar bar(out, 10, {"", "trials", false, 4, 0.1});
+  bar.set_status("success 90.0 %");
+  bar.Update(10, 2.0);
+  EXPECT_EQ(out.str(), "[####] 10/10 100.0%  5.0 trials/s  in 0:00:02  success 90.0 %\n");
+}
+
 // A terminal: the line is redrawn in place, at most every redraw interval, and always at the end.
 TEST(ProgressBarTest, RedrawsInPlaceOnATerminal) {
   std::ostringstream out;

@@ -15,3 +15,7 @@ tracepick_add_test(fcn_commands_test fcn_commands_test.cc)
 target_link_libraries(fcn_commands_test PRIVATE tracepick_cli_lib nlohmann_json::nlohmann_json)
 target_compile_definitions(fcn_commands_test PRIVATE TRACEPICK_CLI="$<TARGET_FILE:tracepick_cli>")
 add_dependencies(fcn_commands_test tracepick_cli)
+
+# The shipped models under models/fcn/ (found through motion::FindModelFile), on rendered pick views.
+tracepick_add_test(shipped_model_test shipped_model_test.cc)
+target_link_libraries(shipped_model_test PRIVATE tracepick_fcn tracepick_bullet)

@@ -13,3 +13,5 @@ tracepick_add_test(augmentation_test augmentation_test.cc)
 tracepick_add_test(fcn_metrics_test fcn_metrics_test.cc)
 target_link_libraries(fcn_metrics_test PRIVATE nlohmann_json::nlohmann_json)
 tracepick_add_test(dataset_test dataset_test.cc)
+# Grasp proposers other than the FCN (issue #8 baselines): pen and analytic.
+tracepick_add_test(proposers_test proposers_test.cc)

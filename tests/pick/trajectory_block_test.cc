@@ -114,6 +114,30 @@ TEST(TrajectoryBlockTest, FollowsADensePathWithoutStoppingAtItsSamples) {
   EXPECT_NE(h.Eval<JointMotionStatus>("status").message.find("trapezoidal profile only"), std::string::npos);
 }
 
+// speed_scale s stretches the same motion in time by 1/s.
+TEST(TrajectoryBlockTest, SpeedScaleSlowsTheSameMotionDown) {
+  TrajectoryBlock block(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+  PortHarness h(block);
+  JointMotionRequest request = Request(1, {Eigen::Vector2d(1.0, -0.5)});
+  request.speed_scale = 0.25;
+  h.Fix("request", request);
+  UpdateAt(&h, 0.0);
+  const auto& status = h.Eval<JointMotionStatus>("status");
+  ASSERT_EQ(status.state, State::kMoving) << status.message;
+  EXPECT_NEAR(status.duration, 4.0, 1e-9);  // 1.0 s at full speed
+  h.SetTime(2.0);
+  EXPECT_NEAR(h.EvalVector("q_ref")[0], 0.5, 1e-9);
+  for (const double bad : {0.0, -0.5, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    TrajectoryBlock fresh(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+    PortHarness g(fresh);
+    request.speed_scale = bad;
+    g.Fix("request", request);
+    UpdateAt(&g, 0.0);
+    EXPECT_EQ(g.Eval<JointMotionStatus>("status").state, State::kRejected);
+    EXPECT_NE(g.Eval<JointMotionStatus>("status").message.find("speed_scale"), std::string::npos);
+  }
+}
+
 TEST(TrajectoryBlockTest, InvalidRequestsAreRejectedAndTheReferenceHolds) {
   TrajectoryBlock block(Limits(2), Eigen::Vector2d(0.3, 0.3), 0.002, Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
   PortHarness h(block);

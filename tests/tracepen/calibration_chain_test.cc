@@ -73,6 +73,8 @@ TEST(PenRoiProjectorTest, PenTipLandsOnItsPixelAndRoundTrips) {
   const Eigen::Vector2d again = perception::RobotPointToPixel(back, X_RC, K).uv;
   EXPECT_LT((again - roi.uv).norm(), 0.1);
   EXPECT_LT((again - roi.uv).norm(), 1e-6);
+  // roi_center: the same pixel as a vector, the proposers' input.
+  EXPECT_TRUE(h.EvalVector("roi_center").isApprox(roi.uv, 1e-12));
   // Far to the side: not in view.
   X_PT.translation() = X_RP.inverse() * Eigen::Vector3d(2.0, 0.0, 0.0);
   h.Fix(pen_ports::kXPT, X_PT);

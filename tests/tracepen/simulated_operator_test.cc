@@ -54,6 +54,18 @@ TEST(OperatorModelTest, TopmostAndNamedPoliciesChooseTheRightPart) {
   EXPECT_NE(none.reason.find("no part of the named type 'gear'"), std::string::npos) << none.reason;
 }
 
+// The highest part stands on its edge (no face within max_tilt of up): the operator touches the
+// next one down instead, as a person would.
+TEST(OperatorModelTest, TopmostSkipsAPartWithNoFaceUp) {
+  plants::PartPoses parts = Scene();
+  parts[1].X_RP = Eigen::Translation3d(0.7, 0.1, 0.1) * Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX()) *
+                  Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitY());
+  RandomGenerator rng(3);
+  const TouchSample t = OperatorModel(OperatorConfig{}, Meshes()).Touch(parts, &rng);
+  ASSERT_TRUE(t.ok) << t.reason;
+  EXPECT_NE(t.part_id, 2);
+}
+
 TEST(OperatorModelTest, TouchPointsFollowTheConfiguredErrorDistribution) {
   // Placement: 3 mm per tangent axis, no tracker noise. The pen's reported point, mapped to R,
   // minus the intended point must have zero mean, sigma 3 mm in x and y, nothing in z.

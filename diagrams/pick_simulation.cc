@@ -1,0 +1,224 @@
+#include "tracepick/diagrams/pick_simulation.h"
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <utility>
+
+#include "tracepick/common/random_generator.h"
+#include "tracepick/perception/fcn/fcn_predictor.h"
+#include "tracepick/perception/fcn/fcn_predictor_block.h"
+#include "tracepick/perception/proposers/analytic_grasp_proposer.h"
+#include "tracepick/perception/proposers/pen_grasp_proposer.h"
+#include "tracepick/plants/bullet/bullet_plant.h"
+#include "tracepick/systems/analysis/simulator.h"
+#include "tracepick/systems/motion/collision/collision_checker.h"
+#include "tracepick/systems/motion/kinematics/models_directory.h"
+#include "tracepick/systems/motion/kinematics/robot_model.h"
+#include "tracepick/systems/tracepen/simulated_operator.h"
+
+namespace tracepick::diagrams {
+namespace {
+
+std::string ResolveModel(const std::string& path) {
+  if (path.empty()) return "";
+  if (std::filesystem::path(path).is_absolute() || std::filesystem::exists(path)) return path;
+  return motion::FindModelFile(path);
+}
+
+Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  X.translation() = p;
+  return X;
+}
+
+// The cell's static obstacles for the motion planner: the table and the bin of `cell`.
+motion::CollisionChecker MakeCellChecker(const motion::RobotModel& model, const bullet::CellConfig& cell) {
+  motion::CollisionChecker checker(model);
+  const Eigen::Vector3d& t = cell.table.size;
+  checker.AddEnvironmentObject(
+      "table", motion::Geometry::Box(t.x(), t.y(), t.z()),
+      Eigen::Isometry3d(Eigen::Translation3d(cell.table.centre_xy.x(), cell.table.centre_xy.y(), -t.z() / 2)));
+  checker.AllowCollision("base_link", "table");
+  checker.AddBin("bin", cell.bin.X_RB, cell.bin.inner_size, cell.bin.wall_thickness);
+  return checker;
+}
+
+}  // namespace
+
+struct PickSimulation::ScenePool {
+  explicit ScenePool(int size) : flags(static_cast<size_t>(size)), scenes(static_cast<size_t>(size)) {}
+  std::vector<std::once_flag> flags;
+  std::vector<bullet::Scene> scenes;
+};
+
+PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue catalogue, std::uint64_t base_seed)
+    : config_(std::move(config)), catalogue_(std::move(catalogue)), base_seed_(base_seed) {
+  config_.Validate();
+  for (const std::string& name : config_.mix) catalogue_.Get(name);  // unknown names fail here, naming them
+  if (catalogue_.size() == 0) throw std::invalid_argument("the part catalogue is empty");
+  meshes_ = tracepen::MeshesFromCatalogue(catalogue_);
+
+  const motion::RobotModel model = motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf"));
+  pick::PickMotionPlannerOptions motion_options;
+  motion_options.limits = motion::JointLimits::Named(config_.joint_limits);
+  auto motion = std::make_shared<const pick::PickMotionPlanner>(model, MakeCellChecker(model, cell_), motion_options);
+
+  // Ready: the camera view_height above the bin's rim centre. Start (the end of the previous
+  // cycle): the suction TCP at the place point.
+  const Eigen::Vector3d rim = cell_.bin.X_RB * Eigen::Vector3d(0.0, 0.0, cell_.bin.inner_size.z());
+  const pick::FrameIk ready = motion->Solve(
+      "tcp_c", LookingDown(rim + Eigen::Vector3d(0.0, 0.0, config_.sequencer.view_height)), cell_.initial_q, true);
+  if (!ready.ok) throw std::runtime_error("the ready pose above the bin is unreachable: " + ready.reason);
+  const pick::FrameIk place = motion->Solve("tcp_s", LookingDown(config_.sequencer.place_point_R), ready.q, true);
+  if (!place.ok) throw std::runtime_error("the place point is unreachable: " + place.reason);
+  cell_.initial_q = place.q;
+
+  setup_.motion = motion;
+  setup_.planner = config_.planner;
+  setup_.sequencer = config_.sequencer;
+  setup_.sequencer.period = cell_.servo.control_period;
+  setup_.sequencer.ready_q = ready.q;
+  setup_.X_RP = config_.pen_operator.X_RP;
+  setup_.q_initial = place.q;
+  setup_.camera_faults = config_.faults.camera;
+  setup_.pen_dropout_probability = config_.faults.pen_dropout_probability;
+
+  if (config_.policy == ProposerPolicy::kFcn) {
+    predictor_ = std::make_shared<const perception::FcnPredictor>(perception::FcnPredictor::FromFiles(
+        ResolveModel(config_.suction_model), ResolveModel(config_.grasp_model)));
+  }
+  pool_ = std::make_unique<ScenePool>(config_.scene_pool);
+}
+
+PickSimulation::~PickSimulation() = default;
+
+const bullet::Scene& PickSimulation::SceneForTrial(std::int64_t index) const {
+  const auto j = static_cast<size_t>(index % config_.scene_pool);
+  std::call_once(pool_->flags[j], [&] {
+    bullet::BinSceneOptions options;
+    options.num_parts = config_.parts_per_bin;
+    options.mix = config_.mix;
+    options.seed = DeriveSeed(base_seed_ ^ 0x5CE9E5ull, j);
+    pool_->scenes[j] = bullet::GenerateBinScene(catalogue_, options, cell_);
+  });
+  return pool_->scenes[j];
+}
+
+std::unique_ptr<systems::System> PickSimulation::MakeProposer() const {
+  switch (config_.policy) {
+    case ProposerPolicy::kFcn: return std::make_unique<perception::FcnPredictorBlock>(predictor_);
+    case ProposerPolicy::kPen: return std::make_unique<perception::PenGraspProposer>();
+    case ProposerPolicy::kAnalytic: return std::make_unique<perception::AnalyticGraspProposer>();
+  }
+  throw std::logic_error("unknown proposer policy");
+}
+
+PickDiagram PickSimulation::BuildTrialDiagram(const bullet::Scene& scene, std::uint64_t seed, bool vacuum_leak) const {
+  bullet::CellConfig cell = cell_;
+  if (vacuum_leak) cell.gripper.max_pressure_difference *= config_.faults.vacuum_leak_factor;
+  bullet::SimCameraOptions camera;
+  camera.intrinsics = setup_.intrinsics;
+  camera.noise.enabled = config_.depth_noise;
+  camera.noise_seed = DeriveSeed(seed, 1);
+  camera.render.color = false;
+  auto plant = std::make_unique<bullet::BulletPlant>(cell, scene, camera);
+  auto pen = std::make_unique<tracepen::SimulatedOperator>(config_.pen_operator, meshes_);
+  return BuildPickDiagram(setup_, std::move(plant), std::move(pen), MakeProposer());
+}
+
+std::string PickSimulation::DiagramDot() const {
+  return BuildTrialDiagram(SceneForTrial(0), base_seed_, false).diagram->GetGraphvizString();
+}
+
+PickTrialRecord PickSimulation::RunTrial(const systems::TrialInfo& info, PickTrialArtifacts* artifacts) const {
+  PickTrialRecord record;
+  record.trial = info.index;
+  record.seed = info.seed;
+  record.policy = to_string(config_.policy);
+  RandomGenerator trial_rng(info.seed);
+  const bool leak = trial_rng.Uniform() < config_.faults.vacuum_leak_probability;
+  try {
+    const bullet::Scene& scene = SceneForTrial(info.index);
+    PickDiagram pick = BuildTrialDiagram(scene, info.seed, leak);
+    const systems::Diagram& diagram = *pick.diagram;
+    std::unique_ptr<systems::Context> context = diagram.CreateDefaultContext();
+    RandomGenerator generator(DeriveSeed(info.seed, 2));
+    diagram.SetRandomContext(context.get(), &generator);
+    systems::Simulator simulator(diagram, std::move(context));
+    const auto& outcome_port = diagram.GetOutputPort("outcome");
+    simulator.set_monitor([&outcome_port](const systems::Context& c) {
+      return outcome_port.Eval<pick::PickOutcome>(c).done ? systems::EventStatus::ReachedTermination("cycle over")
+                                                          : systems::EventStatus::DidNothing();
+    });
+    simulator.AdvanceTo(config_.trial_timeout);
+    const systems::Context& end = simulator.get_context();
+    const auto& outcome = outcome_port.Eval<pick::PickOutcome>(end);
+
+    // Ground truth: which part the operator touched, and which part lies at the place point.
+    const systems::Context& pen_context = diagram.GetSubsystemContext(*pick.pen_source, end);
+    const auto& touch = pick.pen_source->GetOutputPort("cheat_touch").Eval<tracepen::TouchSample>(pen_context);
+    const systems::Context& plant_context = diagram.GetSubsystemContext(*pick.plant, end);
+    const auto& parts =
+        pick.plant->GetOutputPort(plants::port_names::kCheatPartPoses).Eval<plants::PartPoses>(plant_context);
+    if (touch.ok) {
+      record.part_id = touch.part_id;
+      record.pen_point_R = touch.p_R_intended;
+      for (const plants::PartPose& p : parts) {
+        if (p.id == touch.part_id) record.part = p.type;
+      }
+    }
+    std::int32_t placed = 0;
+    const Eigen::Vector3d& place = config_.sequencer.place_point_R;
+    for (const plants::PartPose& p : parts) {
+      const Eigen::Vector3d x = p.X_RP.translation();
+      if ((x.head<2>() - place.head<2>()).norm() < config_.place_tolerance && x.z() < place.z()) {
+        if (placed == 0 || p.id == touch.part_id) placed = p.id;
+      }
+    }
+    record.picked_part_id = placed != 0 ? placed : outcome.attached_part_id;
+    record.cycle_time_s = (outcome.done ? outcome.end_time : end.get_time()) - outcome.start_time;
+    record.attempts = outcome.attempts;
+    record.phases = outcome.phases;
+    if (outcome.plan) {
+      record.gripper = outcome.plan->GripperName();
+      record.quality = outcome.plan->quality;
+      record.predicted_point_R = outcome.plan->p_RS;
+      record.predicted_pixel = Eigen::Vector2d(outcome.plan->u, outcome.plan->v);
+    }
+    record.pen_pixel = outcome.pen_pixel;
+    record.true_point_R = outcome.grip_point_R;
+    if (!outcome.done) {
+      record.success = false;
+      record.cause = "timeout";
+      record.message = "the cycle did not end within the trial timeout (" + std::to_string(config_.trial_timeout) +
+                       " s), in phase " + pick::PickPhaseName(outcome.phase);
+    } else if (!outcome.success) {
+      record.success = false;
+      record.cause = pick::PickCauseName(outcome.cause);
+      record.message = outcome.message;
+    } else if (placed != 0 && placed == touch.part_id) {
+      record.success = true;
+      record.cause = "ok";
+      record.message = outcome.message;
+    } else {
+      record.success = false;
+      record.cause = pick::PickCauseName(placed != 0 ? pick::PickCause::kWrongPart : pick::PickCause::kNotPlaced);
+      record.message = placed != 0 ? "part " + std::to_string(placed) + " was placed, the operator touched part " +
+                                         std::to_string(touch.part_id)
+                                   : "the sequencer reported success, but no part lies at the place point";
+    }
+    if (artifacts) {
+      if (outcome.plans) artifacts->capture = outcome.plans->frame;
+      artifacts->plan = outcome.plan;
+    }
+  } catch (const std::exception& e) {
+    record.success = false;
+    record.cause = pick::PickCauseName(pick::PickCause::kSimulationError);
+    record.message = e.what();
+  }
+  return record;
+}
+
+}  // namespace tracepick::diagrams

@@ -1,0 +1,232 @@
+#include "tracepick/diagrams/pick_simulation_config.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tracepick/systems/motion/kinematics/joint_limits.h"
+
+namespace tracepick::diagrams {
+namespace {
+
+// Strict YAML reading: unknown keys and wrong types are errors naming the file and the key.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw std::runtime_error(source_ + ": " + key + ": " + what);
+  }
+  void Keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) const {
+    if (!n) return;
+    if (!n.IsMap()) Fail(where.empty() ? "(top level)" : where, "must be a mapping");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Fail(where.empty() ? k : where + "." + k, "unknown key (known: " + list + ")");
+      }
+    }
+  }
+  template <typename T>
+  void Get(const YAML::Node& n, const char* key, const std::string& where, T* out) const {
+    if (!n || !n[key]) return;
+    try {
+      *out = n[key].as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(where + "." + key, "cannot read '" + YAML::Dump(n[key]) + "' as " + TypeName<T>());
+    }
+  }
+  void GetVec3(const YAML::Node& n, const char* key, const std::string& where, Eigen::Vector3d* out) const {
+    if (!n || !n[key]) return;
+    std::vector<double> v;
+    Get(n, key, where, &v);
+    if (v.size() != 3) Fail(where + "." + key, "expected [x, y, z], got " + std::to_string(v.size()) + " numbers");
+    *out = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+
+ private:
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, bool>) return "true/false";
+    if constexpr (std::is_same_v<T, int>) return "an integer";
+    if constexpr (std::is_same_v<T, double>) return "a number";
+    if constexpr (std::is_same_v<T, std::string>) return "text";
+    return "a list";
+  }
+  std::string source_;
+};
+
+void RequireProbability(const char* field, double p) {
+  if (!(p >= 0.0 && p <= 1.0)) {
+    throw std::invalid_argument(std::string("faults.") + field + " must be in [0, 1], got " + std::to_string(p));
+  }
+}
+
+}  // namespace
+
+const char* to_string(ProposerPolicy policy) {
+  switch (policy) {
+    case ProposerPolicy::kFcn: return "fcn";
+    case ProposerPolicy::kPen: return "pen";
+    case ProposerPolicy::kAnalytic: return "analytic";
+  }
+  return "?";
+}
+
+ProposerPolicy ParseProposerPolicy(const std::string& text) {
+  if (text == "fcn") return ProposerPolicy::kFcn;
+  if (text == "pen") return ProposerPolicy::kPen;
+  if (text == "analytic") return ProposerPolicy::kAnalytic;
+  throw std::invalid_argument("unknown policy '" + text + "' (choose fcn, pen or analytic)");
+}
+
+void PickSimulationConfig::Validate() const {
+  if (policy == ProposerPolicy::kFcn && suction_model.empty() && grasp_model.empty()) {
+    throw std::invalid_argument("models: policy fcn needs a suction or a grasp model");
+  }
+  if (parts_per_bin < 1) throw std::invalid_argument("scene.parts_per_bin must be >= 1, got " + std::to_string(parts_per_bin));
+  if (scene_pool < 1) throw std::invalid_argument("scene.pool must be >= 1, got " + std::to_string(scene_pool));
+  motion::JointLimits::Named(joint_limits);  // throws for an unknown set
+  planner.Validate();
+  pick::PickSequencerConfig sequencer_check = sequencer;
+  sequencer_check.Validate();
+  pen_operator.Validate();
+  faults.camera.Validate();
+  RequireProbability("pen_dropout", faults.pen_dropout_probability);
+  RequireProbability("vacuum_leak", faults.vacuum_leak_probability);
+  RequireProbability("vacuum_leak_factor", faults.vacuum_leak_factor);
+  if (!(trial_timeout > 0.0)) throw std::invalid_argument("trial.timeout_s must be > 0");
+  if (!(place_tolerance > 0.0)) throw std::invalid_argument("poses.place_tolerance must be > 0");
+}
+
+PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const std::string& source) {
+  Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    r.Fail("(file)", std::string("not valid YAML: ") + e.what());
+  }
+  PickSimulationConfig c;
+  if (!root || root.IsNull()) return c;
+  r.Keys(root, "", {"policy", "models", "scene", "gripper", "poses", "motion", "sequencer", "operator", "faults", "trial"});
+  std::string text_value;
+  try {
+    if (root["policy"]) {
+      r.Get(root, "policy", "", &text_value);
+      c.policy = ParseProposerPolicy(text_value);
+    }
+  } catch (const std::invalid_argument& e) {
+    r.Fail("policy", e.what());
+  }
+  const YAML::Node models = root["models"];
+  r.Keys(models, "models", {"suction", "grasp"});
+  r.Get(models, "suction", "models", &c.suction_model);
+  r.Get(models, "grasp", "models", &c.grasp_model);
+
+  const YAML::Node scene = root["scene"];
+  r.Keys(scene, "scene", {"parts_per_bin", "mix", "pool", "depth_noise"});
+  r.Get(scene, "parts_per_bin", "scene", &c.parts_per_bin);
+  r.Get(scene, "mix", "scene", &c.mix);
+  r.Get(scene, "pool", "scene", &c.scene_pool);
+  r.Get(scene, "depth_noise", "scene", &c.depth_noise);
+
+  const YAML::Node gripper = root["gripper"];
+  r.Keys(gripper, "gripper", {"policy", "pad", "jaw_quality_weight", "suction_press", "pad_flatness_rms", "jaw_force_n"});
+  try {
+    if (gripper && gripper["policy"]) {
+      r.Get(gripper, "policy", "gripper", &text_value);
+      c.planner.gripper = pick::ParseGripperPolicy(text_value);
+    }
+    if (gripper && gripper["pad"]) {
+      r.Get(gripper, "pad", "gripper", &text_value);
+      c.planner.pad = pick::ParsePadPolicy(text_value);
+    }
+  } catch (const std::invalid_argument& e) {
+    r.Fail("gripper", e.what());
+  }
+  r.Get(gripper, "jaw_quality_weight", "gripper", &c.planner.jaw_quality_weight);
+  r.Get(gripper, "suction_press", "gripper", &c.planner.suction_press);
+  r.Get(gripper, "pad_flatness_rms", "gripper", &c.planner.pad_flatness_rms);
+  r.Get(gripper, "jaw_force_n", "gripper", &c.sequencer.jaw_force_n);
+
+  const YAML::Node poses = root["poses"];
+  r.Keys(poses, "poses", {"view_height", "lift_height", "pre_grasp_distance", "place", "place_tolerance"});
+  r.Get(poses, "view_height", "poses", &c.sequencer.view_height);
+  r.Get(poses, "lift_height", "poses", &c.sequencer.lift_height);
+  r.Get(poses, "pre_grasp_distance", "poses", &c.planner.pre_grasp_distance);
+  r.GetVec3(poses, "place", "poses", &c.sequencer.place_point_R);
+  r.Get(poses, "place_tolerance", "poses", &c.place_tolerance);
+
+  const YAML::Node motion = root["motion"];
+  r.Keys(motion, "motion", {"joint_limits", "approach_speed", "lift_speed", "transfer_speed", "move_speed"});
+  r.Get(motion, "joint_limits", "motion", &c.joint_limits);
+  r.Get(motion, "approach_speed", "motion", &c.sequencer.approach_speed);
+  r.Get(motion, "lift_speed", "motion", &c.sequencer.lift_speed);
+  r.Get(motion, "transfer_speed", "motion", &c.sequencer.transfer_speed);
+  r.Get(motion, "move_speed", "motion", &c.sequencer.move_speed);
+
+  const YAML::Node seq = root["sequencer"];
+  r.Keys(seq, "sequencer", {"max_attempts", "max_touches", "max_captures", "touch_timeout", "seal_timeout",
+                            "jaw_close_timeout", "settle_time", "release_time"});
+  r.Get(seq, "max_attempts", "sequencer", &c.sequencer.max_attempts);
+  r.Get(seq, "max_touches", "sequencer", &c.sequencer.max_touches);
+  r.Get(seq, "max_captures", "sequencer", &c.sequencer.max_captures);
+  r.Get(seq, "touch_timeout", "sequencer", &c.sequencer.touch_timeout);
+  r.Get(seq, "seal_timeout", "sequencer", &c.sequencer.seal_timeout);
+  r.Get(seq, "jaw_close_timeout", "sequencer", &c.sequencer.jaw_close_timeout);
+  r.Get(seq, "settle_time", "sequencer", &c.sequencer.settle_time);
+  r.Get(seq, "release_time", "sequencer", &c.sequencer.release_time);
+
+  const YAML::Node op = root["operator"];
+  r.Keys(op, "operator", {"target", "placement_sigma_m", "tracker_sigma_m", "tracker_sigma_per_m", "reaction_time_s",
+                          "touch_time_s", "edge_margin_m"});
+  if (op && op["target"]) {
+    r.Get(op, "target", "operator", &text_value);
+    if (text_value == "topmost") {
+      c.pen_operator.policy = tracepen::TargetPolicy::kTopmost;
+    } else if (text_value == "random") {
+      c.pen_operator.policy = tracepen::TargetPolicy::kRandom;
+    } else {
+      r.Fail("operator.target", "unknown target '" + text_value + "' (choose topmost or random)");
+    }
+  }
+  r.Get(op, "placement_sigma_m", "operator", &c.pen_operator.placement_sigma_m);
+  r.Get(op, "tracker_sigma_m", "operator", &c.pen_operator.tracker_sigma_m);
+  r.Get(op, "tracker_sigma_per_m", "operator", &c.pen_operator.tracker_sigma_per_m);
+  r.Get(op, "reaction_time_s", "operator", &c.pen_operator.reaction_time_s);
+  r.Get(op, "touch_time_s", "operator", &c.pen_operator.touch_time_s);
+  r.Get(op, "edge_margin_m", "operator", &c.pen_operator.edge_margin_m);
+
+  const YAML::Node faults = root["faults"];
+  r.Keys(faults, "faults", {"camera_drop", "depth_holes", "pen_dropout", "vacuum_leak", "vacuum_leak_factor"});
+  r.Get(faults, "camera_drop", "faults", &c.faults.camera.drop_probability);
+  r.Get(faults, "depth_holes", "faults", &c.faults.camera.holes_probability);
+  r.Get(faults, "pen_dropout", "faults", &c.faults.pen_dropout_probability);
+  r.Get(faults, "vacuum_leak", "faults", &c.faults.vacuum_leak_probability);
+  r.Get(faults, "vacuum_leak_factor", "faults", &c.faults.vacuum_leak_factor);
+
+  const YAML::Node trial = root["trial"];
+  r.Keys(trial, "trial", {"timeout_s"});
+  r.Get(trial, "timeout_s", "trial", &c.trial_timeout);
+  try {
+    c.Validate();
+  } catch (const std::exception& e) {
+    r.Fail("(values)", e.what());
+  }
+  return c;
+}
+
+PickSimulationConfig LoadPickSimulationConfig(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open the config file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return ParsePickSimulationConfig(text.str(), path);
+}
+
+}  // namespace tracepick::diagrams

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tracepick/systems/faults/camera_fault_injector.h"
+#include "tracepick/systems/pick/grasp_planner.h"
+#include "tracepick/systems/pick/pick_sequencer.h"
+#include "tracepick/systems/tracepen/operator_model.h"
+
+namespace tracepick::diagrams {
+
+/// Which proposer the pick diagram runs (issue #8's baselines).
+enum class ProposerPolicy {
+  kFcn,       ///< the thesis's networks (shipped models by default)
+  kPen,       ///< exactly where the operator touched, no perception
+  kAnalytic,  ///< a geometric heuristic on the depth image
+};
+const char* to_string(ProposerPolicy policy);
+/// "fcn", "pen", "analytic"; std::invalid_argument naming the text otherwise.
+ProposerPolicy ParseProposerPolicy(const std::string& text);
+
+/// Faults injected on purpose (probabilities per capture, touch or trial).
+struct FaultConfig {
+  faults::CameraFaultConfig camera;     ///< dropped frames, depth holes (per capture)
+  double pen_dropout_probability{0.0};  ///< tracking lost at a touch (per touch)
+  double vacuum_leak_probability{0.0};  ///< per trial: the vacuum leaks ...
+  double vacuum_leak_factor{0.3};       ///< ... and keeps this share of its holding force
+};
+
+/// Everything `tracepick simulate` varies: the embedded default is the thesis scenario (five
+/// thesis parts in a bin, shipped models, simulated operator). Loaded from YAML/JSON by
+/// LoadPickSimulationConfig; every field has a default.
+struct PickSimulationConfig {
+  ProposerPolicy policy{ProposerPolicy::kFcn};
+  /// Model files (absolute, or relative to the models directory); "" = none.
+  std::string suction_model{"fcn/suction.pt"};
+  std::string grasp_model;
+  /// Scene: parts dropped into the bin, drawn from `mix` (empty: the whole catalogue). Trials
+  /// cycle through `scene_pool` settled bins (scene j seeded from the run seed and j).
+  int parts_per_bin{6};
+  std::vector<std::string> mix;
+  int scene_pool{8};
+  bool depth_noise{true};  ///< RealSense depth noise on the captures
+  std::string joint_limits{"ur10_default"};  ///< a motion::JointLimits::Named set
+  pick::GraspPlannerConfig planner;
+  pick::PickSequencerConfig sequencer;  ///< ready_q is computed (camera above the bin)
+  tracepen::OperatorConfig pen_operator;
+  FaultConfig faults;
+  double trial_timeout{60.0};     ///< s of simulated time per trial
+  double place_tolerance{0.15};   ///< m: a part this close (in x, y) to the place point was placed
+  /// Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+/// Reads a YAML (or JSON) file over the defaults. Throws std::runtime_error naming the file, the
+/// key and the problem: an unknown key, a wrong type, a value out of range.
+PickSimulationConfig LoadPickSimulationConfig(const std::string& path);
+/// The same from text (`source` names it in errors).
+PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const std::string& source);
+
+}  // namespace tracepick::diagrams

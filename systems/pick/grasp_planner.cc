@@ -1,0 +1,294 @@
+#include "tracepick/systems/pick/grasp_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "tracepick/perception/camera_projection.h"
+
+namespace tracepick::pick {
+namespace {
+
+std::string Mm(double metres) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.1f mm", metres * 1000.0);
+  return buffer;
+}
+
+void RequirePositive(const char* field, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("GraspPlannerConfig: ") + field + " must be positive and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+void RequireNonNegative(const char* field, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("GraspPlannerConfig: ") + field + " must be >= 0 and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+Eigen::Isometry3d MovedAlongZ(const Eigen::Isometry3d& X, double distance) {
+  Eigen::Isometry3d moved = X;
+  moved.translation() += distance * X.linear().col(2);
+  return moved;
+}
+
+}  // namespace
+
+std::string GraspPlan::GripperName() const {
+  if (tool == GraspTool::kJaw) return "jaw";
+  return std::string("suction_") + plants::PadName(pad);
+}
+
+const char* to_string(GraspPlans::Status status) {
+  switch (status) {
+    case GraspPlans::Status::kOk: return "ok";
+    case GraspPlans::Status::kNoFrame: return "no camera frame";
+    case GraspPlans::Status::kNoCandidates: return "no candidates";
+    case GraspPlans::Status::kNoFeasible: return "no feasible grasp";
+  }
+  return "?";
+}
+
+void GraspPlannerConfig::Validate() const {
+  RequireNonNegative("jaw_quality_weight", jaw_quality_weight);
+  RequirePositive("pre_grasp_distance", pre_grasp_distance);
+  RequireNonNegative("suction_press", suction_press);
+  RequirePositive("pad_flatness_rms", pad_flatness_rms);
+  if (!(pad_min_inlier_share > 0.0 && pad_min_inlier_share <= 1.0)) {
+    throw std::invalid_argument("GraspPlannerConfig: pad_min_inlier_share must be in (0, 1], got " +
+                                std::to_string(pad_min_inlier_share));
+  }
+  RequireNonNegative("jaw_clearance", jaw_clearance);
+  RequirePositive("jaw_max_opening", jaw_max_opening);
+  RequirePositive("jaw_max_grip_depth", jaw_max_grip_depth);
+  RequireNonNegative("jaw_min_grip_depth", jaw_min_grip_depth);
+  if (jaw_min_grip_depth > jaw_max_grip_depth) {
+    throw std::invalid_argument("GraspPlannerConfig: jaw_min_grip_depth exceeds jaw_max_grip_depth");
+  }
+  RequireNonNegative("jaw_floor_clearance", jaw_floor_clearance);
+  if (max_candidates < 1) throw std::invalid_argument("GraspPlannerConfig: max_candidates must be >= 1");
+  if (max_plans < 1) throw std::invalid_argument("GraspPlannerConfig: max_plans must be >= 1");
+  GraspPoseSolver check(pose);  // validates the pose solver settings
+}
+
+struct GraspPlanner::Option {
+  bool jaw{false};
+  int index{0};
+  double score{0.0};
+};
+
+GraspPlanner::GraspPlanner(std::shared_ptr<const PickMotionPlanner> motion, GraspPlannerConfig config)
+    : motion_(std::move(motion)), config_(std::move(config)) {
+  if (!motion_) throw std::invalid_argument("GraspPlanner: the motion planner is null");
+  config_.Validate();
+  DeclareAbstractInputPort("candidates", perception::GraspCandidates{});
+  DeclareAbstractInputPort(plants::port_names::kCameraFrame, plants::CameraFrame{});
+  DeclareVectorInputPort("q", 6);
+  DeclareAbstractOutputPort("plans", &GraspPlanner::CalcPlans);
+}
+
+void GraspPlanner::CalcPlans(const systems::Context& context, GraspPlans* plans) const {
+  const auto& candidates = get_input_port(0).Eval<perception::GraspCandidates>(context);
+  auto frame = std::make_shared<const plants::CameraFrame>(get_input_port(1).Eval<plants::CameraFrame>(context));
+  const motion::Vector6d q = get_input_port(2).Eval(context);
+  *plans = Plan(candidates, std::move(frame), q);
+}
+
+GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
+                              std::shared_ptr<const plants::CameraFrame> frame, const motion::Vector6d& q) const {
+  GraspPlans result;
+  result.frame = frame;
+  if (!frame || frame->depth.width() <= 1 || frame->depth.CountValid() == 0) {
+    result.status = GraspPlans::Status::kNoFrame;
+    result.message = "the camera frame holds no depth (dropped frame)";
+    return result;
+  }
+  // The policy's order of candidates.
+  std::vector<Option> options;
+  const bool suction = config_.gripper != GripperPolicy::kJawOnly;
+  const bool jaw = config_.gripper != GripperPolicy::kSuctionOnly;
+  if (suction) {
+    for (int i = 0; i < static_cast<int>(candidates.suction.size()) && i < config_.max_candidates; ++i) {
+      if (candidates.suction[i].found) options.push_back({false, i, candidates.suction[i].quality});
+    }
+  }
+  if (jaw) {
+    for (int i = 0; i < static_cast<int>(candidates.grasp.size()) && i < config_.max_candidates; ++i) {
+      if (candidates.grasp[i].found) {
+        options.push_back({true, i, candidates.grasp[i].quality * config_.jaw_quality_weight});
+      }
+    }
+  }
+  // Stable: equal scores keep proposer order, suction before jaw.
+  std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.score > b.score; });
+  if (options.empty()) {
+    result.status = GraspPlans::Status::kNoCandidates;
+    result.message = std::string("the proposer gave no candidate the gripper policy '") +
+                     to_string(config_.gripper) + "' may use";
+    return result;
+  }
+  for (const Option& option : options) {
+    if (static_cast<int>(result.plans.size()) >= config_.max_plans) break;
+    std::string why;
+    std::optional<GraspPlan> plan =
+        option.jaw ? PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why)
+                   : PlanSuction(candidates.suction[option.index], option.index, *frame, q, &why);
+    if (plan) {
+      plan->score = option.score;
+      result.plans.push_back(std::move(*plan));
+    } else {
+      result.rejected.push_back(std::string(option.jaw ? "jaw" : "suction") + " candidate " +
+                                std::to_string(option.index) + ": " + why);
+    }
+  }
+  if (result.plans.empty()) {
+    result.status = GraspPlans::Status::kNoFeasible;
+    result.message = "no candidate is executable";
+    if (!result.rejected.empty()) result.message += " (first: " + result.rejected.front() + ")";
+    return result;
+  }
+  result.status = GraspPlans::Status::kOk;
+  result.message = "ok";
+  return result;
+}
+
+std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCandidate& c, int index,
+                                                   const plants::CameraFrame& frame, const motion::Vector6d& q,
+                                                   std::string* why) const {
+  std::vector<plants::PadSize> pads;
+  switch (config_.pad) {
+    case PadPolicy::kAuto: pads = {plants::PadSize::kLarge, plants::PadSize::kMedium, plants::PadSize::kSmall}; break;
+    case PadPolicy::kLarge: pads = {plants::PadSize::kLarge}; break;
+    case PadPolicy::kMedium: pads = {plants::PadSize::kMedium}; break;
+    case PadPolicy::kSmall: pads = {plants::PadSize::kSmall}; break;
+  }
+  std::string reasons;
+  for (const plants::PadSize pad : pads) {
+    GraspPoseSolverConfig pose = config_.pose;
+    pose.tool = GraspTool::kSuction;
+    pose.radius_unit = RadiusUnit::kMetres;
+    pose.neighbourhood_radius = 0.5 * plants::PadDiameter(pad);
+    pose.pre_grasp_offset = config_.pre_grasp_distance;
+    const GraspPoseResult solved =
+        GraspPoseSolver(pose).Solve(c.u, c.v, frame.depth, frame.intrinsics, frame.X_RC);
+    const std::string name = std::string("pad ") + plants::PadName(pad);
+    if (!solved.ok()) {
+      reasons += name + ": " + solved.reason() + "; ";
+      continue;
+    }
+    const double share = solved.num_valid > 0 ? static_cast<double>(solved.num_inliers) / solved.num_valid : 0.0;
+    if (config_.pad == PadPolicy::kAuto && (solved.plane_rms > config_.pad_flatness_rms ||
+                                            share < config_.pad_min_inlier_share)) {
+      reasons += name + ": not flat (plane RMS " + Mm(solved.plane_rms) + ", " +
+                 std::to_string(static_cast<int>(100 * share)) + " % inliers); ";
+      continue;
+    }
+    GraspPlan plan;
+    plan.tool = GraspTool::kSuction;
+    plan.pad = pad;
+    plan.candidate = index;
+    plan.u = c.u;
+    plan.v = c.v;
+    plan.quality = c.quality;
+    plan.p_RS = solved.p_RT;
+    plan.normal_R = solved.normal_R;
+    plan.X_RT = MovedAlongZ(solved.X_RT, config_.suction_press);
+    plan.X_RT_pre = MovedAlongZ(solved.X_RT, -config_.pre_grasp_distance);
+    std::string motion_why;
+    if (FinishPlan(q, /*free_yaw=*/true, &plan, &motion_why)) return plan;
+    // Another pad does not change the reachability: stop here.
+    *why = name + ": " + motion_why;
+    return std::nullopt;
+  }
+  *why = reasons.empty() ? "no pad fits" : reasons.substr(0, reasons.size() - 2);
+  return std::nullopt;
+}
+
+std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate& c, int index,
+                                               const plants::CameraFrame& frame, const motion::Vector6d& q,
+                                               std::string* why) const {
+  GraspPoseSolverConfig pose = config_.pose;
+  pose.tool = GraspTool::kJaw;
+  pose.pre_grasp_offset = config_.pre_grasp_distance;
+  const GraspPoseResult solved = GraspPoseSolver(pose).Solve(c.u, c.v, frame.depth, frame.intrinsics, frame.X_RC, c.theta);
+  if (!solved.ok()) {
+    *why = solved.reason();
+    return std::nullopt;
+  }
+  // Width in metres at the surface's depth (the width channel is in image pixels).
+  const double width = c.width_px * solved.depth / frame.intrinsics.fx();
+  const double opening = width + 2.0 * config_.jaw_clearance;
+  if (opening > config_.jaw_max_opening) {
+    *why = "part " + Mm(width) + " wide: too wide for the jaw (" + Mm(config_.jaw_max_opening) + " with clearance)";
+    return std::nullopt;
+  }
+  // Grip depth: the fingers go down beside the part as far as the depth image shows free space
+  // at their landing spots (a hole counts as free), at most jaw_max_grip_depth.
+  const Eigen::Vector3d closing = solved.X_RT.linear().col(0);
+  const Eigen::Vector3d n = solved.normal_R;
+  double grip_depth = config_.jaw_max_grip_depth;
+  for (const double side : {-1.0, 1.0}) {
+    const Eigen::Vector3d spot = solved.p_RT + side * (0.5 * opening + 0.005) * closing;
+    const perception::PixelProjection pixel = perception::RobotPointToPixel(spot, frame.X_RC, frame.intrinsics);
+    if (!pixel.ok()) continue;
+    const int u = static_cast<int>(std::lround(pixel.uv.x()));
+    const int v = static_cast<int>(std::lround(pixel.uv.y()));
+    if (!frame.depth.Contains(u, v)) continue;
+    const float d = frame.depth.MedianDepth(u, v, 2);
+    if (!(d > 0.0f) || !std::isfinite(d)) continue;
+    const Eigen::Vector3d below = perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
+    const double room = -(below - solved.p_RT).dot(n) - config_.jaw_floor_clearance;
+    grip_depth = std::min(grip_depth, room);
+  }
+  if (grip_depth < config_.jaw_min_grip_depth) {
+    *why = "no room for the fingers beside the part (" + Mm(std::max(grip_depth, 0.0)) + " deep)";
+    return std::nullopt;
+  }
+  GraspPlan plan;
+  plan.tool = GraspTool::kJaw;
+  plan.candidate = index;
+  plan.u = c.u;
+  plan.v = c.v;
+  plan.theta = c.theta;
+  plan.quality = c.quality;
+  plan.p_RS = solved.p_RT;
+  plan.normal_R = n;
+  plan.jaw_opening_m = std::max(opening, 0.005);
+  plan.grip_depth_m = grip_depth;
+  // The solver's x axis is the closing direction; the fingers of the UR10 model close along the
+  // tcp frame's y axis: turn the target by -90 deg about z.
+  const Eigen::Isometry3d X_tcp = solved.X_RT * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
+  plan.X_RT = MovedAlongZ(X_tcp, grip_depth);
+  plan.X_RT_pre = MovedAlongZ(X_tcp, -config_.pre_grasp_distance);
+  if (!FinishPlan(q, /*free_yaw=*/false, &plan, why)) return std::nullopt;
+  return plan;
+}
+
+bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPlan* plan, std::string* why) const {
+  const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, free_yaw, /*symmetric_yaw=*/!free_yaw);
+  if (!pre.ok) {
+    *why = "pre-grasp pose: " + pre.reason;
+    return false;
+  }
+  // Keep the yaw the IK chose for both poses.
+  const Eigen::Matrix3d turn = plan->X_RT_pre.linear().transpose() * pre.X_RF.linear();
+  plan->X_RT_pre = pre.X_RF;
+  plan->X_RT.linear() = plan->X_RT.linear() * turn;
+  plan->q_pre = pre.q;
+  // The end of the approach touches the part (and what it lies on): not checked for the pad; the
+  // jaw's fingers go down beside the part, where the depth image showed room.
+  const double unchecked = plan->tool == GraspTool::kSuction ? config_.suction_press + 0.005 : plan->grip_depth_m;
+  const JointPath approach = motion_->PlanLine(plan->tcp_frame(), plan->X_RT_pre, plan->X_RT, pre.q, true, unchecked);
+  if (!approach.ok) {
+    *why = "approach: " + approach.reason;
+    return false;
+  }
+  plan->approach = approach.waypoints;
+  return true;
+}
+
+}  // namespace tracepick::pick

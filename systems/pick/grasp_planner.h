@@ -1,0 +1,130 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "tracepick/perception/grasp_candidates.h"
+#include "tracepick/plants/plant_ports.h"
+#include "tracepick/systems/framework/leaf_system.h"
+#include "tracepick/systems/pick/grasp_pose_solver.h"
+#include "tracepick/systems/pick/gripper_policy.h"
+#include "tracepick/systems/pick/pick_motion_planner.h"
+
+namespace tracepick::pick {
+
+/// One executable grasp: a candidate turned into TCP poses, a gripper setting, the joint
+/// configuration at the pre-grasp pose and the approach as a dense joint path.
+struct GraspPlan {
+  GraspTool tool{GraspTool::kSuction};
+  plants::PadSize pad{plants::PadSize::kLarge};  ///< suction only
+  int candidate{0};          ///< index in its proposer list (suction or grasp)
+  double u{0.0}, v{0.0};     ///< the candidate's pixel
+  double theta{0.0};         ///< jaw closing direction in the image (rad)
+  double quality{0.0};       ///< as proposed
+  double score{0.0};         ///< what the policy sorted by
+  Eigen::Vector3d p_RS{Eigen::Vector3d::Zero()};      ///< the surface point under the pixel
+  Eigen::Vector3d normal_R{Eigen::Vector3d::UnitZ()};  ///< outward surface normal there
+  Eigen::Isometry3d X_RT{Eigen::Isometry3d::Identity()};      ///< TCP (tcp_s / tcp) at the grip
+  Eigen::Isometry3d X_RT_pre{Eigen::Isometry3d::Identity()};  ///< TCP at the pre-grasp pose
+  double jaw_opening_m{0.04};  ///< jaw gap for the approach (jaw only)
+  double grip_depth_m{0.0};    ///< how far the jaw tips go below the surface point (jaw only)
+  motion::Vector6d q_pre{motion::Vector6d::Zero()};
+  std::vector<Eigen::VectorXd> approach;  ///< dense joint path pre-grasp -> grip (q_pre first)
+  /// "suction_L", "suction_M", "suction_S" or "jaw" (the gripper names of trials.jsonl).
+  std::string GripperName() const;
+  /// The TCP frame of the tool: "tcp_s" or "tcp".
+  const char* tcp_frame() const { return TcpFrameName(tool); }
+};
+
+/// The grasp planner's answer for one capture.
+struct GraspPlans {
+  enum class Status {
+    kOk,
+    kNoFrame,        ///< the camera delivered no depth (frame dropped)
+    kNoCandidates,   ///< the proposer found nothing the policy may use
+    kNoFeasible,     ///< candidates, but none has a pose, a reachable collision-free IK and approach
+  };
+  Status status{Status::kNoCandidates};
+  std::string message;             ///< why (with the first rejections) when not ok
+  std::vector<GraspPlan> plans;    ///< best first, at most GraspPlannerConfig::max_plans
+  std::vector<std::string> rejected;  ///< one line per refused candidate: which and why
+  /// The frame the plans were made from (kept for reports; shared, not copied).
+  std::shared_ptr<const plants::CameraFrame> frame;
+  bool ok() const { return status == Status::kOk; }
+};
+const char* to_string(GraspPlans::Status status);
+
+struct GraspPlannerConfig {
+  GripperPolicy gripper{GripperPolicy::kBestQuality};
+  PadPolicy pad{PadPolicy::kAuto};
+  /// Jaw candidates' quality is multiplied by this before merging with suction (kBestQuality):
+  /// different networks' qualities are not on one scale.
+  double jaw_quality_weight{1.0};
+  /// Pose solver settings (tool and radius are set per candidate).
+  GraspPoseSolverConfig pose;
+  /// The pre-grasp pose is this far back from the grip along the approach (m).
+  double pre_grasp_distance{0.06};
+  /// The pad is pushed this far past the measured surface (m): the seal forms within 2 mm.
+  double suction_press{0.002};
+  /// Largest plane residual (m RMS) over a pad's disc for that pad to count as flat. Above the
+  /// camera's noise: the D435's depth noise is ~0.8 mm RMS at 0.45 m.
+  double pad_flatness_rms{0.002};
+  /// Fewest plane inliers, as a share of the disc's valid depths, for a flat pad disc.
+  double pad_min_inlier_share{0.9};
+  /// Jaw: clearance added to each side of the proposed width (m), and the jaw's range (m).
+  double jaw_clearance{0.006};
+  double jaw_max_opening{0.04};
+  /// Jaw: deepest grip below the surface point (m), and the gap kept above what the depth image
+  /// shows beside the part (where the fingers land), m.
+  double jaw_max_grip_depth{0.02};
+  double jaw_min_grip_depth{0.004};
+  double jaw_floor_clearance{0.003};
+  /// Candidates tried per list, and executable plans kept.
+  int max_candidates{6};
+  int max_plans{4};
+  /// Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+/// Turns proposals into executable grasps, as a block:
+///
+///   candidates (perception::GraspCandidates) ──▶ ┌──────────────┐
+///   camera_frame (plants::CameraFrame)        ──▶ │ GraspPlanner │ ──▶ plans (GraspPlans)
+///   q (6, rad: the arm now, the IK seed)      ──▶ └──────────────┘
+///
+/// The gripper policy orders the candidates (suction-only, jaw-only, or both merged by quality:
+/// gripper switching); each is solved by GraspPoseSolver (plane fit around the pixel, approach
+/// against the surface normal), given a pad size (PadPolicy::kAuto: the largest flat disc) or a
+/// jaw opening and grip depth from the depth beside the part, then IK (collision-free, free yaw
+/// for the pad, half-turn symmetry for the jaw) at the pre-grasp pose and a collision-checked
+/// straight approach. Refused candidates are listed with the reason. Computed on demand and
+/// cached until an input changes: the sequencer evaluates it once per capture. A frame with an
+/// empty depth image (a dropped frame) gives kNoFrame, never an exception.
+class GraspPlanner final : public systems::LeafSystem {
+ public:
+  GraspPlanner(std::shared_ptr<const PickMotionPlanner> motion, GraspPlannerConfig config = {});
+  const GraspPlannerConfig& config() const { return config_; }
+  /// The planning without ports (for tests and tools).
+  GraspPlans Plan(const perception::GraspCandidates& candidates, std::shared_ptr<const plants::CameraFrame> frame,
+                  const motion::Vector6d& q) const;
+
+ private:
+  struct Option;  // one candidate in policy order
+  void CalcPlans(const systems::Context& context, GraspPlans* plans) const;
+  std::optional<GraspPlan> PlanSuction(const perception::SuctionCandidate& c, int index,
+                                       const plants::CameraFrame& frame, const motion::Vector6d& q,
+                                       std::string* why) const;
+  std::optional<GraspPlan> PlanJaw(const perception::GraspCandidate& c, int index, const plants::CameraFrame& frame,
+                                   const motion::Vector6d& q, std::string* why) const;
+  bool FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPlan* plan, std::string* why) const;
+
+  std::shared_ptr<const PickMotionPlanner> motion_;
+  GraspPlannerConfig config_;
+};
+
+}  // namespace tracepick::pick

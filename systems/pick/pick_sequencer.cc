@@ -1,0 +1,409 @@
+#include "tracepick/systems/pick/pick_sequencer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "tracepick/systems/tracepen/pen_roi_projector.h"
+#include "tracepick/systems/tracepen/pen_types.h"
+
+namespace tracepick::pick {
+
+/// Everything the cycle remembers (abstract state; heavy parts shared, not copied per step).
+struct PickSequencer::State {
+  PickOutcome outcome;
+  double phase_start{0.0};
+  double deadline{INFINITY};
+  std::int64_t touch_request{0};
+  std::int64_t handled_touch{0};
+  Eigen::Isometry3d touch_pose{Eigen::Isometry3d::Identity()};
+  JointMotionRequest request;
+  bool motion_pending{false};  // the last request has not finished yet
+  bool view_requested{false};
+  plants::GripperCommand gripper;
+  int attempt{-1};             // index of the plan being tried
+  PickCause attempt_failure{PickCause::kOk};
+  std::string attempt_message;
+};
+
+namespace {
+
+void RequireScale(const char* field, double value) {
+  if (!(value > 0.0 && value <= 1.0)) {
+    throw std::invalid_argument(std::string("PickSequencerConfig: ") + field + " must be in (0, 1], got " +
+                                std::to_string(value));
+  }
+}
+
+void RequirePositive(const char* field, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("PickSequencerConfig: ") + field + " must be positive and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+// A frame with its z axis along -z_R at p (tool or camera looking straight down).
+Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  X.translation() = p;
+  return X;
+}
+
+std::vector<Eigen::VectorXd> Reversed(std::vector<Eigen::VectorXd> path) {
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+enum InputIndex { kTouch, kTracking, kRoi, kJoints, kGripper, kPlans, kMotionStatus };
+
+}  // namespace
+
+void PickSequencerConfig::Validate() const {
+  RequirePositive("period", period);
+  if (!ready_q.allFinite()) throw std::invalid_argument("PickSequencerConfig: ready_q is not finite");
+  if (!place_point_R.allFinite()) throw std::invalid_argument("PickSequencerConfig: place_point_R is not finite");
+  RequirePositive("view_height", view_height);
+  RequirePositive("lift_height", lift_height);
+  RequirePositive("settle_time", settle_time);
+  RequirePositive("release_time", release_time);
+  RequirePositive("capture_retry_delay", capture_retry_delay);
+  RequirePositive("touch_timeout", touch_timeout);
+  RequirePositive("motion_timeout_margin", motion_timeout_margin);
+  RequirePositive("seal_timeout", seal_timeout);
+  RequirePositive("jaw_close_timeout", jaw_close_timeout);
+  RequirePositive("jaw_min_width", jaw_min_width);
+  if (max_attempts < 1) throw std::invalid_argument("PickSequencerConfig: max_attempts must be >= 1");
+  if (max_touches < 1) throw std::invalid_argument("PickSequencerConfig: max_touches must be >= 1");
+  if (max_captures < 1) throw std::invalid_argument("PickSequencerConfig: max_captures must be >= 1");
+  if (jaw_force_n < 1 || jaw_force_n > 10) {
+    throw std::invalid_argument("PickSequencerConfig: jaw_force_n must be in 1-10 N, got " + std::to_string(jaw_force_n));
+  }
+  if (jaw_speed_mm_s < 2 || jaw_speed_mm_s > 120) {
+    throw std::invalid_argument("PickSequencerConfig: jaw_speed_mm_s must be in 2-120, got " +
+                                std::to_string(jaw_speed_mm_s));
+  }
+  RequireScale("approach_speed", approach_speed);
+  RequireScale("lift_speed", lift_speed);
+  RequireScale("transfer_speed", transfer_speed);
+  RequireScale("move_speed", move_speed);
+}
+
+PickSequencer::PickSequencer(std::shared_ptr<const PickMotionPlanner> motion, PickSequencerConfig config)
+    : motion_(std::move(motion)), config_(std::move(config)) {
+  if (!motion_) throw std::invalid_argument("PickSequencer: the motion planner is null");
+  config_.Validate();
+  DeclareAbstractInputPort("pen_touch", tracepen::PenTouch{});
+  DeclareAbstractInputPort("pen_tracking", tracepen::PenTracking{});
+  DeclareAbstractInputPort("pen_roi", tracepen::PenRoi{});
+  DeclareVectorInputPort(plants::port_names::kJointPosition, 6);
+  DeclareAbstractInputPort(plants::port_names::kGripperState, plants::GripperState{});
+  DeclareAbstractInputPort("grasp_plans", GraspPlans{});
+  DeclareAbstractInputPort("motion_status", JointMotionStatus{});
+  state_index_ = DeclareAbstractState(State{});
+  DeclareAbstractOutputPort("touch_request", &PickSequencer::CalcTouchRequest, {abstract_state_ticket()});
+  DeclareAbstractOutputPort("touch_pose", &PickSequencer::CalcTouchPose, {abstract_state_ticket()});
+  DeclareAbstractOutputPort("motion_request", &PickSequencer::CalcMotionRequest, {abstract_state_ticket()});
+  DeclareAbstractOutputPort(plants::port_names::kGripperCommand, &PickSequencer::CalcGripperCommand,
+                            {abstract_state_ticket()});
+  DeclareAbstractOutputPort("outcome", &PickSequencer::CalcOutcome, {abstract_state_ticket()});
+  DeclarePeriodicUnrestrictedUpdateEvent(config_.period, 0.0, &PickSequencer::Update);
+}
+
+systems::EventStatus PickSequencer::Update(const systems::Context& context, systems::State* next) const {
+  State& s = next->get_mutable_abstract_value<State>(state_index_);
+  if (s.outcome.done) return systems::EventStatus::DidNothing();
+  Step(context, &s);
+  return systems::EventStatus::Succeeded();
+}
+
+void PickSequencer::Step(const systems::Context& context, State* s) const {
+  const double t = context.get_time();
+  const motion::Vector6d q = get_input_port(kJoints).Eval(context);
+  const auto& gripper = get_input_port(kGripper).Eval<plants::GripperState>(context);
+  const auto& status = get_input_port(kMotionStatus).Eval<JointMotionStatus>(context);
+  PickOutcome& out = s->outcome;
+
+  auto enter = [&](PickPhase phase, double timeout) {
+    if (out.phase != PickPhase::kStart) out.phases.emplace_back(PickPhaseName(out.phase), t - s->phase_start);
+    out.phase = phase;
+    s->phase_start = t;
+    s->deadline = t + timeout;
+  };
+  auto finish = [&](bool success, PickCause cause, std::string message) {
+    enter(PickPhase::kDone, INFINITY);
+    out.done = true;
+    out.success = success;
+    out.cause = cause;
+    out.message = std::move(message);
+    out.end_time = t;
+    out.attached_part_id = gripper.attached_part_id;
+    // Leave the gripper safe: vacuum off.
+    s->gripper.activate_module = false;
+  };
+  auto request_motion = [&](std::vector<Eigen::VectorXd> waypoints, bool dense, double speed) {
+    s->request.sequence += 1;
+    s->request.waypoints = std::move(waypoints);
+    s->request.follow_path = dense;
+    s->request.speed_scale = speed;
+    s->motion_pending = true;
+  };
+  // Whether the last request has finished; fails the cycle when it was refused.
+  auto motion_done = [&]() -> bool {
+    if (!s->motion_pending) return true;
+    if (status.sequence != s->request.sequence) return false;
+    if (status.state == JointMotionStatus::State::kRejected) {
+      finish(false, PickCause::kMotionRejected, "the trajectory generator refused motion " +
+                                                    std::to_string(status.sequence) + ": " + status.message);
+      return false;
+    }
+    if (status.state == JointMotionStatus::State::kMoving) {
+      s->deadline = std::max(s->deadline, status.start_time + status.duration + config_.motion_timeout_margin);
+      return false;
+    }
+    s->motion_pending = !status.done();
+    return status.done();
+  };
+  auto plan = [&]() -> const GraspPlan& { return out.plans->plans[static_cast<size_t>(s->attempt)]; };
+  auto held = [&]() {
+    return plan().tool == GraspTool::kSuction ? gripper.sealed : gripper.object_detected;
+  };
+  // Try plan i: gripper set for it, joint path to its pre-grasp pose.
+  auto start_attempt = [&](int i) -> bool {
+    while (out.plans && i < static_cast<int>(out.plans->plans.size()) && out.attempts < config_.max_attempts) {
+      s->attempt = i;
+      out.attempts += 1;
+      out.plan = plan();
+      s->gripper = plants::GripperCommand{};
+      if (plan().tool == GraspTool::kSuction) {
+        s->gripper.pad = plan().pad;
+        s->gripper.distance_mm = 40;
+      } else {
+        s->gripper.outside_grip = true;
+        s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
+        s->gripper.speed_mm_s = config_.jaw_speed_mm_s;
+        s->gripper.force_n = config_.jaw_force_n;
+      }
+      const JointPath path = motion_->PlanJoint(q, plan().q_pre, s->request.sequence + 1);
+      if (path.ok) {
+        request_motion(path.waypoints, false, config_.move_speed);
+        enter(PickPhase::kMoveToPreGrasp, 30.0);
+        return true;
+      }
+      s->attempt_failure = PickCause::kNoReachableGrasp;
+      s->attempt_message = "no path to the pre-grasp pose: " + path.reason;
+      ++i;
+    }
+    return false;
+  };
+  auto attempt_failed = [&](PickCause cause, std::string message) {
+    s->attempt_failure = cause;
+    s->attempt_message = std::move(message);
+    s->gripper.activate_module = false;
+    s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
+    request_motion(Reversed(plan().approach), true, config_.approach_speed);
+    enter(PickPhase::kRetreat, 30.0);
+  };
+
+  if (out.phase == PickPhase::kWaitTouch && t > s->deadline) {
+    const auto& tracking = get_input_port(kTracking).Eval<tracepen::PenTracking>(context);
+    finish(false, PickCause::kPenTimeout, "no touch within " + std::to_string(config_.touch_timeout) + " s (" +
+                                              tracking.reason + ")");
+    return;
+  }
+  if (out.phase != PickPhase::kStart && t > s->deadline) {
+    finish(false, PickCause::kTimeout,
+           std::string("the ") + PickPhaseName(out.phase) + " phase ran past its deadline");
+    return;
+  }
+
+  switch (out.phase) {
+    case PickPhase::kStart: {
+      out.start_time = t;
+      s->touch_request = 1;
+      out.touches = 1;
+      enter(PickPhase::kWaitTouch, config_.touch_timeout);
+      // Meanwhile: to the ready pose above the bin, when not there already.
+      if ((q - config_.ready_q).cwiseAbs().maxCoeff() > 1e-3) {
+        const JointPath path = motion_->PlanJoint(q, config_.ready_q, 1);
+        if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
+      }
+      return;
+    }
+    case PickPhase::kWaitTouch: {
+      motion_done();  // the ready motion may still run
+      if (out.done) return;
+      const auto& touch = get_input_port(kTouch).Eval<tracepen::PenTouch>(context);
+      if (touch.sequence <= s->handled_touch) return;
+      s->handled_touch = touch.sequence;
+      const auto& tracking = get_input_port(kTracking).Eval<tracepen::PenTracking>(context);
+      if (tracking.valid) {
+        s->touch_pose = touch.X_PT;
+        s->view_requested = false;
+        enter(PickPhase::kMoveToView, 30.0);
+      } else if (out.touches < config_.max_touches) {
+        s->touch_request += 1;
+        out.touches += 1;
+        s->deadline = t + config_.touch_timeout;
+      } else {
+        finish(false, PickCause::kPenTrackingLost,
+               "no valid tracker pose for " + std::to_string(out.touches) + " touches: " + tracking.reason);
+      }
+      return;
+    }
+    case PickPhase::kMoveToView: {
+      if (!s->view_requested) {
+        if (!motion_done()) return;  // the ready motion first
+        // pen_roi reflects touch_pose from the previous update on.
+        const auto& roi = get_input_port(kRoi).Eval<tracepen::PenRoi>(context);
+        out.pen_point_R = roi.p_R;
+        const Eigen::Isometry3d X_RC = LookingDown(roi.p_R + Eigen::Vector3d(0.0, 0.0, config_.view_height));
+        const FrameIk view = motion_->Solve("tcp_c", X_RC, q, /*free_yaw=*/true);
+        if (!view.ok) {
+          finish(false, PickCause::kViewUnreachable, "camera pose above the touched point: " + view.reason);
+          return;
+        }
+        const JointPath path = motion_->PlanJoint(q, view.q, s->request.sequence + 1);
+        if (!path.ok) {
+          finish(false, PickCause::kViewUnreachable, "path to the view pose: " + path.reason);
+          return;
+        }
+        request_motion(path.waypoints, false, config_.move_speed);
+        s->view_requested = true;
+        return;
+      }
+      if (motion_done()) enter(PickPhase::kSettle, config_.settle_time + 1.0);
+      return;
+    }
+    case PickPhase::kSettle:
+      if (t >= s->phase_start + config_.settle_time - 1e-9) enter(PickPhase::kCapture, 10.0);
+      return;
+    case PickPhase::kCapture: {
+      if (out.captures > 0 && t < s->phase_start + config_.capture_retry_delay - 1e-9) return;
+      const auto& roi = get_input_port(kRoi).Eval<tracepen::PenRoi>(context);
+      out.pen_pixel = roi.uv;
+      if (!roi.in_view) {
+        finish(false, PickCause::kPenOutOfView, "the touched point is not in the image at the view pose");
+        return;
+      }
+      out.captures += 1;
+      auto plans = std::make_shared<const GraspPlans>(get_input_port(kPlans).Eval<GraspPlans>(context));
+      out.plans = plans;
+      switch (plans->status) {
+        case GraspPlans::Status::kNoFrame:
+          if (out.captures < config_.max_captures) {
+            s->phase_start = t;  // retry after the delay
+          } else {
+            finish(false, PickCause::kCameraFrameDropped,
+                   "no depth in " + std::to_string(out.captures) + " captures: " + plans->message);
+          }
+          return;
+        case GraspPlans::Status::kNoCandidates: finish(false, PickCause::kNoCandidate, plans->message); return;
+        case GraspPlans::Status::kNoFeasible: finish(false, PickCause::kNoReachableGrasp, plans->message); return;
+        case GraspPlans::Status::kOk: break;
+      }
+      if (!start_attempt(0)) finish(false, s->attempt_failure, s->attempt_message);
+      return;
+    }
+    case PickPhase::kMoveToPreGrasp:
+      if (!motion_done()) return;
+      if (plan().tool == GraspTool::kSuction) s->gripper.activate_module = true;  // seals on contact
+      request_motion(plan().approach, true, config_.approach_speed);
+      enter(PickPhase::kApproach, 30.0);
+      return;
+    case PickPhase::kApproach:
+      if (!motion_done()) return;
+      if (plan().tool == GraspTool::kJaw) {
+        s->gripper.distance_mm = 0;  // close onto the part, force-limited
+        enter(PickPhase::kGrip, config_.jaw_close_timeout + 1.0);
+      } else {
+        enter(PickPhase::kGrip, config_.seal_timeout + 1.0);
+      }
+      return;
+    case PickPhase::kGrip: {
+      const bool suction = plan().tool == GraspTool::kSuction;
+      const double waited = t - s->phase_start;
+      if (held()) {
+        // Let the jaw finish pressing before lifting (its motor ramps to the force).
+        out.grip_point_R = motion_->CalcFramePose(plan().tcp_frame(), q).translation();
+        out.attached_part_id = gripper.attached_part_id;
+        // Lift: a joint move to the pose lift_height straight above (short, so nearly straight;
+        // timed point-to-point, which is much faster than following dense line samples).
+        Eigen::Isometry3d X_up = motion_->CalcFramePose(plan().tcp_frame(), q);
+        X_up.translation().z() += config_.lift_height;
+        const FrameIk up = motion_->Solve(plan().tcp_frame(), X_up, q);
+        if (up.ok) {
+          request_motion({up.q}, false, config_.lift_speed);
+        } else {
+          request_motion(Reversed(plan().approach), true, config_.lift_speed);  // back out the way it came
+        }
+        enter(PickPhase::kLift, 30.0);
+        return;
+      }
+      if (suction && waited >= config_.seal_timeout) {
+        attempt_failed(PickCause::kNoSeal, "the vacuum did not seal within " + std::to_string(config_.seal_timeout) + " s");
+      } else if (!suction && (waited >= config_.jaw_close_timeout ||
+                              (waited > 0.05 && gripper.jaw_width_m < config_.jaw_min_width))) {
+        attempt_failed(PickCause::kJawMissed, "the jaw closed on nothing");
+      }
+      return;
+    }
+    case PickPhase::kRetreat:
+      if (!motion_done()) return;
+      if (!start_attempt(s->attempt + 1)) finish(false, s->attempt_failure, s->attempt_message);
+      return;
+    case PickPhase::kLift:
+    case PickPhase::kTransfer: {
+      const bool lifting = out.phase == PickPhase::kLift;
+      if (!held()) {
+        finish(false, lifting ? PickCause::kDroppedInLift : PickCause::kDroppedInTransfer,
+               std::string("the gripper lost the part while ") + (lifting ? "lifting" : "moving to the place pose"));
+        return;
+      }
+      if (!motion_done()) return;
+      if (lifting) {
+        const FrameIk place = motion_->Solve(plan().tcp_frame(), LookingDown(config_.place_point_R), q, true);
+        if (!place.ok) {
+          finish(false, PickCause::kPlaceUnreachable, "place pose: " + place.reason);
+          return;
+        }
+        const JointPath path = motion_->PlanJoint(q, place.q, s->request.sequence + 1);
+        if (!path.ok) {
+          finish(false, PickCause::kPlaceUnreachable, "path to the place pose: " + path.reason);
+          return;
+        }
+        request_motion(path.waypoints, false, config_.transfer_speed);
+        enter(PickPhase::kTransfer, 30.0);
+      } else {
+        s->gripper.activate_module = false;
+        s->gripper.distance_mm = 40;
+        enter(PickPhase::kRelease, config_.release_time + 1.0);
+      }
+      return;
+    }
+    case PickPhase::kRelease:
+      if (t >= s->phase_start + config_.release_time - 1e-9) finish(true, PickCause::kOk, "picked and placed");
+      return;
+    case PickPhase::kDone:
+      return;
+  }
+}
+
+void PickSequencer::CalcTouchRequest(const systems::Context& context, std::int64_t* request) const {
+  *request = context.get_abstract_state<State>(state_index_).touch_request;
+}
+void PickSequencer::CalcTouchPose(const systems::Context& context, Eigen::Isometry3d* pose) const {
+  *pose = context.get_abstract_state<State>(state_index_).touch_pose;
+}
+void PickSequencer::CalcMotionRequest(const systems::Context& context, JointMotionRequest* request) const {
+  *request = context.get_abstract_state<State>(state_index_).request;
+}
+void PickSequencer::CalcGripperCommand(const systems::Context& context, plants::GripperCommand* command) const {
+  *command = context.get_abstract_state<State>(state_index_).gripper;
+}
+void PickSequencer::CalcOutcome(const systems::Context& context, PickOutcome* outcome) const {
+  *outcome = context.get_abstract_state<State>(state_index_).outcome;
+}
+
+}  // namespace tracepick::pick

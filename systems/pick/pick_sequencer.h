@@ -1,0 +1,92 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "tracepick/plants/plant_ports.h"
+#include "tracepick/systems/framework/leaf_system.h"
+#include "tracepick/systems/pick/grasp_planner.h"
+#include "tracepick/systems/pick/joint_motion_request.h"
+#include "tracepick/systems/pick/pick_motion_planner.h"
+#include "tracepick/systems/pick/pick_outcome.h"
+
+namespace tracepick::pick {
+
+struct PickSequencerConfig {
+  double period{0.002};  ///< s, update period (the plant's control period)
+  /// Where the arm waits for the touch (joints; the builder puts the camera above the bin).
+  motion::Vector6d ready_q{motion::Vector6d::Zero()};
+  /// The TCP (of the tool used) at the release, tool pointing down; the part drops from here.
+  Eigen::Vector3d place_point_R{0.3, 0.6, 0.15};
+  double view_height{0.45};   ///< m, camera above the touched point at the capture
+  double lift_height{0.15};   ///< m, straight up from the grip
+  double settle_time{0.1};    ///< s at the view pose before the capture
+  double release_time{0.3};   ///< s for the part to leave the gripper
+  int max_attempts{3};        ///< grasp attempts (next plan after a failed grip)
+  int max_touches{3};         ///< touch requests when the tracking is lost
+  int max_captures{3};        ///< captures when the frame is dropped
+  double capture_retry_delay{0.1};  ///< s between captures
+  double touch_timeout{15.0};       ///< s from a touch request to its touch
+  double motion_timeout_margin{2.0};  ///< s beyond a motion's planned duration
+  double seal_timeout{0.4};         ///< s after the approach for the vacuum to seal
+  double jaw_close_timeout{1.5};    ///< s for the jaw to close on the part
+  double jaw_min_width{0.002};      ///< m: a jaw closed below this holds nothing
+  int jaw_force_n{10};              ///< 1-10 N (table 4.2)
+  int jaw_speed_mm_s{120};          ///< 2-120 mm/s
+  /// Speed scales (0, 1] of the motions: approach and retreat, lift, transfer, other moves.
+  double approach_speed{0.3};
+  double lift_speed{0.4};
+  double transfer_speed{0.5};
+  double move_speed{1.0};
+  /// Throws std::invalid_argument naming the field and value.
+  void Validate() const;
+};
+
+/// The pick cycle as an explicit state machine (the thesis's "action manager", 4.3.1):
+///
+///   pen_touch (tracepen::PenTouch)           ──▶ ┌───────────────┐ ──▶ touch_request (std::int64_t)
+///   pen_tracking (tracepen::PenTracking)     ──▶ │               │ ──▶ touch_pose (Eigen::Isometry3d)
+///   pen_roi (tracepen::PenRoi)               ──▶ │ PickSequencer │ ──▶ motion_request (JointMotionRequest)
+///   joint_position (6, rad)                  ──▶ │               │ ──▶ gripper_command (GripperCommand)
+///   gripper_state (plants::GripperState)     ──▶ │               │ ──▶ outcome (PickOutcome)
+///   grasp_plans (GraspPlans)                 ──▶ │               │
+///   motion_status (JointMotionStatus)        ──▶ └───────────────┘
+///
+/// request a touch (moving to the ready pose meanwhile) -> camera to view_height above the touched
+/// point -> settle -> capture: evaluate grasp_plans once (proposer + planner on this frame) -> per
+/// plan: pre-grasp (collision-free joint path), straight approach, grip (vacuum seal / jaw closes on
+/// the part), lift straight up, transfer to the place pose, release. Failures: tracking lost ->
+/// another touch; dropped frame -> another capture; no seal / jaw on nothing -> retreat along the
+/// approach and try the next plan (up to max_attempts); part lost while lifting or in transfer
+/// (gripper sensors) -> failure. Every state has a deadline, so a cycle always ends, with exactly
+/// one PickCause.
+///
+/// The outputs depend on the state only (no feedthrough): an unrestricted update every `period`
+/// reads the inputs. touch_pose is the tracker pose latched at the touch (wire it to the ROI
+/// projector). Motion planning (IK for tcp_c/tcp_s/tcp, straight lines, joint paths) comes from
+/// the shared PickMotionPlanner.
+class PickSequencer final : public systems::LeafSystem {
+ public:
+  struct State;
+  PickSequencer(std::shared_ptr<const PickMotionPlanner> motion, PickSequencerConfig config);
+  const PickSequencerConfig& config() const { return config_; }
+
+ private:
+  systems::EventStatus Update(const systems::Context& context, systems::State* next) const;
+  void Step(const systems::Context& context, State* s) const;
+  void CalcTouchRequest(const systems::Context& context, std::int64_t* request) const;
+  void CalcTouchPose(const systems::Context& context, Eigen::Isometry3d* pose) const;
+  void CalcMotionRequest(const systems::Context& context, JointMotionRequest* request) const;
+  void CalcGripperCommand(const systems::Context& context, plants::GripperCommand* command) const;
+  void CalcOutcome(const systems::Context& context, PickOutcome* outcome) const;
+
+  std::shared_ptr<const PickMotionPlanner> motion_;
+  PickSequencerConfig config_;
+  int state_index_{-1};
+};
+
+}  // namespace tracepick::pick

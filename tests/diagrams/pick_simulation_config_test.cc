@@ -1,0 +1,73 @@
+#include "tracepick/diagrams/pick_simulation_config.h"
+
+#include <gtest/gtest.h>
+
+#include "tracepick/systems/framework/testing/expect_throws.h"
+
+namespace tracepick::diagrams {
+namespace {
+
+TEST(PickSimulationConfigTest, EmptyTextIsTheDefaultScenario) {
+  const PickSimulationConfig c = ParsePickSimulationConfig("", "empty.yaml");
+  EXPECT_EQ(c.policy, ProposerPolicy::kFcn);
+  EXPECT_EQ(c.suction_model, "fcn/suction.pt");
+  EXPECT_EQ(c.planner.gripper, pick::GripperPolicy::kBestQuality);
+}
+
+TEST(PickSimulationConfigTest, ReadsEverySection) {
+  const PickSimulationConfig c = ParsePickSimulationConfig(
+      "policy: analytic\n"
+      "scene: {parts_per_bin: 3, pool: 2, mix: [housing], depth_noise: false}\n"
+      "gripper: {policy: jaw-only, pad: S, jaw_force_n: 7}\n"
+      "poses: {view_height: 0.4, place: [0.2, 0.5, 0.1]}\n"
+      "motion: {joint_limits: thesis_table_4_1, transfer_speed: 0.8}\n"
+      "sequencer: {max_attempts: 2}\n"
+      "operator: {target: random, placement_sigma_m: 0.002}\n"
+      "faults: {camera_drop: 0.1, pen_dropout: 0.2, vacuum_leak: 0.05}\n"
+      "trial: {timeout_s: 20}\n",
+      "full.yaml");
+  EXPECT_EQ(c.policy, ProposerPolicy::kAnalytic);
+  EXPECT_EQ(c.parts_per_bin, 3);
+  EXPECT_EQ(c.scene_pool, 2);
+  EXPECT_EQ(c.mix, std::vector<std::string>{"housing"});
+  EXPECT_FALSE(c.depth_noise);
+  EXPECT_EQ(c.planner.gripper, pick::GripperPolicy::kJawOnly);
+  EXPECT_EQ(c.planner.pad, pick::PadPolicy::kSmall);
+  EXPECT_EQ(c.sequencer.jaw_force_n, 7);
+  EXPECT_DOUBLE_EQ(c.sequencer.view_height, 0.4);
+  EXPECT_TRUE(c.sequencer.place_point_R.isApprox(Eigen::Vector3d(0.2, 0.5, 0.1)));
+  EXPECT_EQ(c.joint_limits, "thesis_table_4_1");
+  EXPECT_DOUBLE_EQ(c.sequencer.transfer_speed, 0.8);
+  EXPECT_EQ(c.sequencer.max_attempts, 2);
+  EXPECT_EQ(c.pen_operator.policy, tracepen::TargetPolicy::kRandom);
+  EXPECT_DOUBLE_EQ(c.faults.camera.drop_probability, 0.1);
+  EXPECT_DOUBLE_EQ(c.faults.pen_dropout_probability, 0.2);
+  EXPECT_DOUBLE_EQ(c.faults.vacuum_leak_probability, 0.05);
+  EXPECT_DOUBLE_EQ(c.trial_timeout, 20.0);
+}
+
+TEST(PickSimulationConfigTest, BadInputNamesFileKeyAndProblem) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"sceen: {}\n", "sceen: unknown key"},
+      {"scene: {parts_per_bin: many}\n", "scene.parts_per_bin: cannot read 'many' as an integer"},
+      {"policy: magic\n", "unknown policy 'magic'"},
+      {"gripper: {policy: both}\n", "unknown gripper policy 'both'"},
+      {"poses: {place: [1, 2]}\n", "poses.place: expected [x, y, z]"},
+      {"faults: {camera_drop: 2}\n", "drop_probability must be in [0, 1]"},
+      {"scene: {pool: 0}\n", "scene.pool must be >= 1"},
+      {"motion: {joint_limits: nope}\n", "nope"},
+      {"sequencer: {max_attempts: 0}\n", "max_attempts"},
+      {"operator: {target: nearest}\n", "unknown target 'nearest'"},
+      {"[1, 2\n", "not valid YAML"},
+  };
+  for (const auto& [text, message] : cases) {
+    SCOPED_TRACE(text);
+    TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig(text, "bad.yaml"), std::runtime_error, message);
+    TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig(text, "bad.yaml"), std::runtime_error, "bad.yaml");
+  }
+  TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPickSimulationConfig("/nonexistent/sim.yaml"), std::runtime_error,
+                                  "/nonexistent/sim.yaml: cannot open");
+}
+
+}  // namespace
+}  // namespace tracepick::diagrams

@@ -1,0 +1,136 @@
+#include "tracepick/systems/pick/grasp_planner.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "pick_cell_fixture.h"
+#include "tracepick/perception/camera_projection.h"
+#include "tracepick/systems/framework/testing/expect_throws.h"
+#include "tracepick/systems/framework/testing/port_harness.h"
+
+namespace tracepick::pick {
+namespace {
+
+using testing::DefaultCellPlanner;
+using testing::LookingDown;
+
+// A top-down capture 0.45 m above a 60 x 20 x 30 mm box (long side along R's x) standing on
+// the table at (0.6, 0.3): exact depth from the box's top and the table.
+plants::CameraFrame BoxFrame() {
+  plants::CameraFrame frame;
+  frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
+  const Eigen::Vector3d top(0.6, 0.3, 0.03);
+  frame.X_RC = LookingDown(top + Eigen::Vector3d(0, 0, 0.45));
+  frame.depth = perception::DepthImage(frame.intrinsics.width(), frame.intrinsics.height());
+  for (int v = 0; v < frame.depth.height(); ++v) {
+    for (int u = 0; u < frame.depth.width(); ++u) {
+      // Ray from the camera; hit the box top (z = 0.03) if inside its footprint, else the table.
+      const Eigen::Vector3d ray = frame.X_RC.linear() * frame.intrinsics.RayAtUnitDepth(u, v);  // z_C = 1 scaling
+      const Eigen::Vector3d o = frame.X_RC.translation();
+      const double s_top = (0.03 - o.z()) / ray.z();
+      const Eigen::Vector3d p = o + s_top * ray;
+      const bool on_box = std::abs(p.x() - 0.6) < 0.03 && std::abs(p.y() - 0.3) < 0.01;
+      const double s = on_box ? s_top : (0.0 - o.z()) / ray.z();
+      frame.depth.set(u, v, static_cast<float>(s));  // z-depth: the ray is scaled to z_C = 1
+    }
+  }
+  return frame;
+}
+
+Eigen::Vector2d PixelOf(const plants::CameraFrame& frame, const Eigen::Vector3d& p_R) {
+  return perception::RobotPointToPixel(p_R, frame.X_RC, frame.intrinsics).uv;
+}
+
+motion::Vector6d Home() {
+  motion::Vector6d q;
+  q << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
+  return q;
+}
+
+TEST(GraspPlannerTest, PlansASuctionPickOnTheBoxTop) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame());
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.6, 0.3, 0.03});
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans plans = planner.Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  // The 20 mm wide top is too narrow for the 30 mm pad: the 10 mm pad is chosen.
+  EXPECT_EQ(plan.pad, plants::PadSize::kMedium);
+  EXPECT_EQ(plan.GripperName(), "suction_M");
+  EXPECT_LT((plan.p_RS - Eigen::Vector3d(0.6, 0.3, 0.03)).norm(), 0.002);
+  EXPECT_GT(plan.normal_R.z(), 0.999);
+  // Pre-grasp above, approach ending pressed into the surface, IK consistent with the plan.
+  EXPECT_NEAR(plan.X_RT_pre.translation().z() - plan.p_RS.z(), config.pre_grasp_distance, 1e-6);
+  EXPECT_NEAR(plan.p_RS.z() - plan.X_RT.translation().z(), config.suction_press, 1e-6);
+  ASSERT_GE(plan.approach.size(), 2u);
+  const Eigen::Isometry3d end = DefaultCellPlanner()->CalcFramePose("tcp_s", plan.approach.back());
+  EXPECT_LT((end.translation() - plan.X_RT.translation()).norm(), 1e-6);
+}
+
+TEST(GraspPlannerTest, PlansAJawPickAcrossTheBox) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame());
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kJawOnly;
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.6, 0.3, 0.03});
+  // Closing across the box's 20 mm (R's y): in the image of a camera looking down with x_C = x_R,
+  // y_C = -y_R, that is the v direction.
+  const double width_px = 0.02 * frame->intrinsics.fx() / 0.45;
+  candidates.grasp.push_back({true, uv.x(), uv.y(), M_PI / 2, width_px, 0.8});
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.99});  // ignored: jaw-only
+  const GraspPlans plans = planner.Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  EXPECT_EQ(plan.tool, GraspTool::kJaw);
+  EXPECT_NEAR(plan.jaw_opening_m, 0.02 + 2 * config.jaw_clearance, 0.002);
+  // Fingers go down beside the box (30 mm tall): the full grip depth.
+  EXPECT_NEAR(plan.grip_depth_m, config.jaw_max_grip_depth, 1e-9);
+  // The fingers close along the tcp's y axis: that must be R's y (either sign).
+  EXPECT_GT(std::abs(plan.X_RT.linear().col(1).y()), 0.99) << plan.X_RT.linear();
+}
+
+TEST(GraspPlannerTest, ReportsDroppedFramesMissingCandidatesAndUnreachableOnes) {
+  const GraspPlanner planner(DefaultCellPlanner());
+  auto dropped = std::make_shared<plants::CameraFrame>(BoxFrame());
+  dropped->depth = perception::DepthImage(1, 1);
+  EXPECT_EQ(planner.Plan({}, dropped, Home()).status, GraspPlans::Status::kNoFrame);
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame());
+  EXPECT_EQ(planner.Plan({}, frame, Home()).status, GraspPlans::Status::kNoCandidates);
+  perception::GraspCandidates outside;
+  outside.suction.push_back({true, -50.0, 10.0, 0.5});
+  const GraspPlans none = planner.Plan(outside, frame, Home());
+  EXPECT_EQ(none.status, GraspPlans::Status::kNoFeasible);
+  ASSERT_EQ(none.rejected.size(), 1u);
+  EXPECT_NE(none.rejected.front().find("suction candidate 0"), std::string::npos) << none.rejected.front();
+}
+
+TEST(GraspPlannerTest, IsABlockWithPorts) {
+  const GraspPlanner planner(DefaultCellPlanner());
+  systems::testing::PortHarness h(planner);
+  h.Fix("candidates", perception::GraspCandidates{}).Fix(plants::port_names::kCameraFrame, BoxFrame());
+  h.Fix("q", Eigen::VectorXd(Home()));
+  EXPECT_EQ(h.Eval<GraspPlans>("plans").status, GraspPlans::Status::kNoCandidates);
+}
+
+TEST(GraspPlannerTest, RejectsBadConfig) {
+  GraspPlannerConfig config;
+  config.pad_min_inlier_share = 0.0;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
+                                  "pad_min_inlier_share");
+  config = GraspPlannerConfig{};
+  config.max_plans = 0;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "max_plans");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(nullptr), std::invalid_argument, "null");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParseGripperPolicy("both"), std::invalid_argument, "suction-only");
+  EXPECT_EQ(ParseGripperPolicy("jaw-only"), GripperPolicy::kJawOnly);
+  EXPECT_EQ(ParsePadPolicy("M"), PadPolicy::kMedium);
+}
+
+}  // namespace
+}  // namespace tracepick::pick

@@ -1,0 +1,31 @@
+#pragma once
+// A PickMotionPlanner for the default simulated cell (UR10, table, bin), shared by the pick tests.
+#include <memory>
+
+#include "tracepick/systems/motion/kinematics/models_directory.h"
+#include "tracepick/systems/pick/pick_motion_planner.h"
+
+namespace tracepick::pick::testing {
+
+inline std::shared_ptr<const PickMotionPlanner> DefaultCellPlanner() {
+  static const std::shared_ptr<const PickMotionPlanner> planner = [] {
+    const motion::RobotModel model = motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf"));
+    motion::CollisionChecker checker(model);
+    checker.AddEnvironmentObject("table", motion::Geometry::Box(2.0, 2.0, 0.05),
+                                 Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.0, -0.025)));
+    checker.AllowCollision("base_link", "table");
+    checker.AddBin("bin", Eigen::Isometry3d(Eigen::Translation3d(0.75, 0.0, 0.01)), Eigen::Vector3d(0.6, 0.4, 0.2), 0.01);
+    return std::make_shared<const PickMotionPlanner>(model, checker);
+  }();
+  return planner;
+}
+
+/// A frame with its z axis down at p (tools and the camera looking at the table).
+inline Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  X.translation() = p;
+  return X;
+}
+
+}  // namespace tracepick::pick::testing

@@ -1,0 +1,128 @@
+#include "tracepick/systems/pick/pick_sequencer.h"
+
+#include <gtest/gtest.h>
+
+#include "pick_cell_fixture.h"
+#include "tracepick/systems/framework/testing/expect_throws.h"
+#include "tracepick/systems/framework/testing/port_harness.h"
+#include "tracepick/systems/tracepen/pen_roi_projector.h"
+#include "tracepick/systems/tracepen/pen_types.h"
+
+namespace tracepick::pick {
+namespace {
+
+using systems::testing::PortHarness;
+using testing::DefaultCellPlanner;
+
+motion::Vector6d Home() {
+  motion::Vector6d q;
+  q << 0.0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0.0;
+  return q;
+}
+
+PickSequencerConfig Config() {
+  PickSequencerConfig config;
+  config.ready_q = Home();  // already there: no ready motion
+  config.touch_timeout = 1.0;
+  config.max_touches = 2;
+  return config;
+}
+
+// The sequencer at its ports, with the arm resting at home and the trajectory idle.
+struct Rig {
+  explicit Rig(PickSequencerConfig config = Config()) : sequencer(DefaultCellPlanner(), config), h(sequencer) {
+    h.Fix(plants::port_names::kJointPosition, Eigen::VectorXd(Home()));
+    h.Fix(plants::port_names::kGripperState, plants::GripperState{});
+    h.Fix("motion_status", JointMotionStatus{});
+    h.Fix("grasp_plans", GraspPlans{});
+    h.Fix("pen_roi", tracepen::PenRoi{});
+    Touch(0, false);
+  }
+  void Touch(std::int64_t sequence, bool valid) {
+    h.Fix("pen_touch", tracepen::PenTouch{sequence, 0.0, Eigen::Isometry3d::Identity()});
+    h.Fix("pen_tracking", tracepen::PenTracking{valid, valid ? "ok" : "occluded"});
+  }
+  void StepAt(double t) {
+    h.SetTime(t);
+    h.UnrestrictedUpdate();
+  }
+  const PickOutcome& outcome() { return h.Eval<PickOutcome>("outcome"); }
+  PickSequencer sequencer;
+  PortHarness h;
+};
+
+TEST(PickSequencerTest, RequestsATouchAndLatchesItsPose) {
+  Rig rig;
+  EXPECT_EQ(rig.h.Eval<std::int64_t>("touch_request"), 0);
+  rig.StepAt(0.0);
+  EXPECT_EQ(rig.h.Eval<std::int64_t>("touch_request"), 1);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kWaitTouch);
+  EXPECT_EQ(rig.h.Eval<JointMotionRequest>("motion_request").sequence, 0u);  // at the ready pose already
+  Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
+  X_PT.translation() = Eigen::Vector3d(0.7, 0.05, 0.1);
+  rig.h.Fix("pen_touch", tracepen::PenTouch{1, 0.5, X_PT});
+  rig.h.Fix("pen_tracking", tracepen::PenTracking{true, "ok"});
+  rig.StepAt(0.5);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kMoveToView);
+  EXPECT_TRUE(rig.h.Eval<Eigen::Isometry3d>("touch_pose").isApprox(X_PT));
+  // The next update plans the camera move above the touched point (pen_roi now sees it).
+  tracepen::PenRoi roi;
+  roi.p_R = Eigen::Vector3d(0.7, 0.05, 0.1);
+  rig.h.Fix("pen_roi", roi);
+  rig.StepAt(0.502);
+  const auto& request = rig.h.Eval<JointMotionRequest>("motion_request");
+  EXPECT_EQ(request.sequence, 1u);
+  ASSERT_FALSE(request.waypoints.empty());
+  const Eigen::Isometry3d X_RC = DefaultCellPlanner()->CalcFramePose("tcp_c", request.waypoints.back());
+  EXPECT_LT((X_RC.translation() - Eigen::Vector3d(0.7, 0.05, 0.1 + 0.45)).norm(), 1e-6);
+  EXPECT_LT(X_RC.linear().col(2).z(), -0.999);  // looking down
+}
+
+TEST(PickSequencerTest, LostTrackingAsksAgainThenFails) {
+  Rig rig;
+  rig.StepAt(0.0);
+  rig.Touch(1, false);
+  rig.StepAt(0.1);
+  EXPECT_EQ(rig.h.Eval<std::int64_t>("touch_request"), 2);  // another touch
+  EXPECT_FALSE(rig.outcome().done);
+  rig.Touch(2, false);
+  rig.StepAt(0.2);
+  ASSERT_TRUE(rig.outcome().done);
+  EXPECT_EQ(rig.outcome().cause, PickCause::kPenTrackingLost);
+  EXPECT_NE(rig.outcome().message.find("occluded"), std::string::npos) << rig.outcome().message;
+  EXPECT_STREQ(PickCauseName(rig.outcome().cause), "pen_tracking_lost");
+}
+
+TEST(PickSequencerTest, NoTouchEndsInAPenTimeout) {
+  Rig rig;
+  rig.StepAt(0.0);
+  rig.StepAt(0.9);
+  EXPECT_FALSE(rig.outcome().done);
+  rig.StepAt(1.1);
+  ASSERT_TRUE(rig.outcome().done);
+  EXPECT_EQ(rig.outcome().cause, PickCause::kPenTimeout);
+  EXPECT_NEAR(rig.outcome().cycle_time(), 1.1, 1e-12);
+  // Done is final: later updates change nothing.
+  rig.StepAt(5.0);
+  EXPECT_NEAR(rig.outcome().end_time, 1.1, 1e-12);
+}
+
+TEST(PickSequencerTest, EveryCauseHasAName) {
+  for (const PickCause cause : AllPickCauses()) EXPECT_STRNE(PickCauseName(cause), "unknown");
+  EXPECT_EQ(AllPickCauses().size(), 18u);
+}
+
+TEST(PickSequencerTest, RejectsBadConfig) {
+  PickSequencerConfig config = Config();
+  config.approach_speed = 0.0;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "approach_speed");
+  config = Config();
+  config.jaw_force_n = 11;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "jaw_force_n");
+  config = Config();
+  config.max_attempts = 0;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "max_attempts");
+}
+
+}  // namespace
+}  // namespace tracepick::pick

@@ -65,6 +65,7 @@ PickDiagram BuildPickDiagram(const PickDiagramSetup& setup, std::unique_ptr<syst
   builder.Connect(proposer->GetOutputPort(perception::kProposerTopKPort), planner->GetInputPort("candidates"));
   builder.Connect(camera_faults->GetOutputPort(names::kCameraFrame), planner->GetInputPort(names::kCameraFrame));
   builder.Connect(plant->GetOutputPort(names::kJointPosition), planner->GetInputPort("q"));
+  builder.Connect(roi->GetOutputPort("roi_center"), planner->GetInputPort("roi_center"));
   builder.Connect(planner->GetOutputPort("plans"), sequencer->GetInputPort("grasp_plans"));
 
   // Sequencer <-> plant and trajectory.

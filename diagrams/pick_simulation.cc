@@ -1,6 +1,7 @@
 #include "tracepick/diagrams/pick_simulation.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
@@ -11,6 +12,7 @@
 #include "tracepick/perception/proposers/analytic_grasp_proposer.h"
 #include "tracepick/perception/proposers/pen_grasp_proposer.h"
 #include "tracepick/plants/bullet/bullet_plant.h"
+#include "tracepick/plants/bullet/suction_seal.h"
 #include "tracepick/systems/analysis/simulator.h"
 #include "tracepick/systems/motion/collision/collision_checker.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
@@ -45,7 +47,52 @@ motion::CollisionChecker MakeCellChecker(const motion::RobotModel& model, const 
   return checker;
 }
 
+std::string Csv(const Eigen::Vector3d& p) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof(buffer), "%.5f,%.5f,%.5f", p.x(), p.y(), p.z());
+  return buffer;
+}
+
+// One line of PickTrialArtifacts::trace.
+std::string TraceLine(const PickDiagram& pick, const systems::Context& context, const pick::PickOutcome& outcome,
+                      const parts::PartCatalogue& catalogue) {
+  const systems::Context& plant = pick.diagram->GetSubsystemContext(*pick.plant, context);
+  namespace names = plants::port_names;
+  const auto& gripper = pick.plant->GetOutputPort(names::kGripperState).Eval<plants::GripperState>(plant);
+  const auto& tcp_s = pick.plant->GetOutputPort(names::kXRTcpS).Eval<Eigen::Isometry3d>(plant);
+  const auto& tcp = pick.plant->GetOutputPort(names::kXRTcp).Eval<Eigen::Isometry3d>(plant);
+  const auto& parts = pick.plant->GetOutputPort(names::kCheatPartPoses).Eval<plants::PartPoses>(plant);
+  const systems::Context& pen = pick.diagram->GetSubsystemContext(*pick.pen_source, context);
+  const auto& touch = pick.pen_source->GetOutputPort("cheat_touch").Eval<tracepen::TouchSample>(pen);
+  Eigen::Vector3d part = Eigen::Vector3d::Zero();
+  std::string seal = "-";
+  for (const auto& p : parts) {
+    if (p.id != touch.part_id) continue;
+    part = p.X_RP.translation();
+    // Why the pad would (not) seal on the touched part right now (the plant's test).
+    if (gripper.vacuum_on && !gripper.sealed) {
+      const plants::SuctionSealResult r =
+          plants::TestSuctionSeal(catalogue.Get(p.type).visual_mesh, p.X_RP, tcp_s, plants::PadDiameter(gripper.pad));
+      seal = r.reason;
+      for (char& c : seal) c = c == ',' ? ';' : c;
+    }
+  }
+  char buffer[160];
+  std::snprintf(buffer, sizeof(buffer), "%.3f,%s,", context.get_time(), pick::PickPhaseName(outcome.phase));
+  std::string line = buffer;
+  line += Csv(tcp_s.translation()) + "," + Csv(tcp.translation()) + ",";
+  std::snprintf(buffer, sizeof(buffer), "%.4f,%.2f,%d,%d,%d,%.3f,%d,%d,", gripper.jaw_width_m, gripper.jaw_force_n,
+                gripper.object_detected ? 1 : 0, gripper.vacuum_on ? 1 : 0, gripper.sealed ? 1 : 0,
+                gripper.vacuum_level, gripper.attached_part_id, touch.part_id);
+  return line + buffer + Csv(part) + "," + seal;
+}
+
 }  // namespace
+
+std::string PickTrialArtifacts::TraceHeader() {
+  return "t,phase,tcp_s_x,tcp_s_y,tcp_s_z,tcp_x,tcp_y,tcp_z,jaw_width,jaw_force,object_detected,vacuum_on,sealed,"
+         "vacuum_level,attached_part,touched_part,part_x,part_y,part_z,seal";
+}
 
 struct PickSimulation::ScenePool {
   explicit ScenePool(int size) : flags(static_cast<size_t>(size)), scenes(static_cast<size_t>(size)) {}
@@ -77,9 +124,16 @@ PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue
 
   setup_.motion = motion;
   setup_.planner = config_.planner;
+  setup_.planner.pad_pressure_difference = cell_.gripper.max_pressure_difference;
   setup_.sequencer = config_.sequencer;
   setup_.sequencer.period = cell_.servo.control_period;
   setup_.sequencer.ready_q = ready.q;
+  // Lift a held part over the rim with room for the largest catalogue part below the pad.
+  double largest = 0.0;
+  for (const std::string& name : catalogue_.names()) {
+    largest = std::max(largest, catalogue_.Get(name).visual_mesh.Bounds().sizes().maxCoeff());
+  }
+  setup_.sequencer.min_lift_z = std::max(setup_.sequencer.min_lift_z, rim.z() + largest + 0.02);
   setup_.X_RP = config_.pen_operator.X_RP;
   setup_.q_initial = place.q;
   setup_.camera_faults = config_.faults.camera;
@@ -148,9 +202,11 @@ PickTrialRecord PickSimulation::RunTrial(const systems::TrialInfo& info, PickTri
     diagram.SetRandomContext(context.get(), &generator);
     systems::Simulator simulator(diagram, std::move(context));
     const auto& outcome_port = diagram.GetOutputPort("outcome");
-    simulator.set_monitor([&outcome_port](const systems::Context& c) {
-      return outcome_port.Eval<pick::PickOutcome>(c).done ? systems::EventStatus::ReachedTermination("cycle over")
-                                                          : systems::EventStatus::DidNothing();
+    std::vector<std::string>* trace = artifacts && artifacts->trace ? &*artifacts->trace : nullptr;
+    simulator.set_monitor([&](const systems::Context& c) {
+      const auto& outcome = outcome_port.Eval<pick::PickOutcome>(c);
+      if (trace) trace->push_back(TraceLine(pick, c, outcome, catalogue_));
+      return outcome.done ? systems::EventStatus::ReachedTermination("cycle over") : systems::EventStatus::DidNothing();
     });
     simulator.AdvanceTo(config_.trial_timeout);
     const systems::Context& end = simulator.get_context();

@@ -27,6 +27,10 @@ namespace tracepick::diagrams {
 struct PickTrialArtifacts {
   std::shared_ptr<const plants::CameraFrame> capture;
   std::optional<pick::GraspPlan> plan;
+  /// When set before the trial: one CSV line per control step (TraceHeader() names the columns):
+  /// the phase, the TCPs, the gripper sensors and the touched part's pose, for debugging a trial.
+  std::optional<std::vector<std::string>> trace;
+  static std::string TraceHeader();
 };
 
 /// The Monte-Carlo harness of `tracepick simulate`: the pick diagram (BuildPickDiagram) on the

@@ -136,7 +136,8 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(scene, "depth_noise", "scene", &c.depth_noise);
 
   const YAML::Node gripper = root["gripper"];
-  r.Keys(gripper, "gripper", {"policy", "pad", "jaw_quality_weight", "suction_press", "pad_flatness_rms", "jaw_force_n"});
+  r.Keys(gripper, "gripper", {"policy", "pad", "jaw_quality_weight", "suction_press", "pad_flatness_rms", "jaw_force_n",
+                              "min_pad_force_n", "max_roi_distance"});
   try {
     if (gripper && gripper["policy"]) {
       r.Get(gripper, "policy", "gripper", &text_value);
@@ -153,6 +154,8 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(gripper, "suction_press", "gripper", &c.planner.suction_press);
   r.Get(gripper, "pad_flatness_rms", "gripper", &c.planner.pad_flatness_rms);
   r.Get(gripper, "jaw_force_n", "gripper", &c.sequencer.jaw_force_n);
+  r.Get(gripper, "min_pad_force_n", "gripper", &c.planner.min_pad_holding_force);
+  r.Get(gripper, "max_roi_distance", "gripper", &c.planner.max_roi_distance);
 
   const YAML::Node poses = root["poses"];
   r.Keys(poses, "poses", {"view_height", "lift_height", "pre_grasp_distance", "place", "place_tolerance"});

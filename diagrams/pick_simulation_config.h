@@ -37,7 +37,7 @@ struct PickSimulationConfig {
   ProposerPolicy policy{ProposerPolicy::kFcn};
   /// Model files (absolute, or relative to the models directory); "" = none.
   std::string suction_model{"fcn/suction.pt"};
-  std::string grasp_model;
+  std::string grasp_model{"fcn/grasp.pt"};
   /// Scene: parts dropped into the bin, drawn from `mix` (empty: the whole catalogue). Trials
   /// cycle through `scene_pool` settled bins (scene j seeded from the run seed and j).
   int parts_per_bin{6};

@@ -10,6 +10,8 @@
 #include "tracepick/apps/tracepick/command_util.h"
 #include "tracepick/apps/tracepick/graphviz_render.h"
 #include "tracepick/examples/servo/servo_diagram.h"
+#include "tracepick/diagrams/pick_simulation.h"
+#include "tracepick/plants/parts/part_catalogue.h"
 
 namespace tracepick::apps {
 namespace {
@@ -27,9 +29,12 @@ std::string CheckOutputName(const std::string& name) {
 
 CLI::App* AddDiagramCommand(CLI::App* parent, DiagramOptions* options) {
   CLI::App* diagram =
-      parent->add_subcommand("diagram", "Write the servo demo's diagram as Graphviz DOT (.dot) or SVG (.svg)");
-  diagram->add_option("--config", options->config, "Servo configuration (YAML; see examples/servo/servo.yaml)")
+      parent->add_subcommand("diagram", "Write the pick diagram (or the servo demo's) as Graphviz DOT (.dot) or SVG (.svg)");
+  diagram->add_option("--config", options->config,
+                      "Simulate config (YAML/JSON, see 'tracepick simulate'); with --servo the servo config "
+                      "(examples/servo/servo.yaml)")
       ->type_name("FILE.yaml");
+  diagram->add_flag("--servo", options->servo, "Draw the demo's servo diagram instead of the pick diagram");
   diagram->add_option("--out", options->out, "Output file; .svg needs Graphviz 'dot' on PATH")
       ->type_name("FILE.dot|FILE.svg")
       ->required()
@@ -40,11 +45,18 @@ CLI::App* AddDiagramCommand(CLI::App* parent, DiagramOptions* options) {
 int RunDiagram(const DiagramOptions& options, std::ostream& out) {
   const std::string problem = CheckOutputName(options.out);
   if (!problem.empty()) throw std::runtime_error(problem);
-  const examples::ServoDiagram servo = examples::BuildServoDiagram(LoadServoConfig(options.config));
+  std::string dot_text;
+  if (options.servo) {
+    dot_text = examples::BuildServoDiagram(LoadServoConfig(options.config)).diagram->GetGraphvizString();
+  } else {
+    const diagrams::PickSimulationConfig config =
+        options.config.empty() ? diagrams::PickSimulationConfig{} : diagrams::LoadPickSimulationConfig(options.config);
+    dot_text = diagrams::PickSimulation(config, parts::PartCatalogue::LoadDefault(), 1).DiagramDot();
+  }
   const fs::path path = options.out;
   if (path.has_parent_path()) EnsureDirectory(path.parent_path());
   if (path.extension() == ".dot") {
-    WriteTextFile(path, servo.diagram->GetGraphvizString());
+    WriteTextFile(path, dot_text);
   } else {
     if (!FindExecutable("dot")) {
       throw std::runtime_error("cannot write " + path.string() +
@@ -52,7 +64,7 @@ int RunDiagram(const DiagramOptions& options, std::ostream& out) {
     }
     // dot reads a file; write the DOT text next to the output, render, remove it.
     const fs::path dot_file = path.string() + "." + std::to_string(::getpid()) + ".dot";
-    WriteTextFile(dot_file, servo.diagram->GetGraphvizString());
+    WriteTextFile(dot_file, dot_text);
     try {
       RenderGraphviz(dot_file, path, "svg");
     } catch (...) {

@@ -183,6 +183,8 @@ CLI::App* AddSimulateCommand(CLI::App* parent, SimulateOptions* options) {
   app->add_option("--out", options->out, "Output folder (a rerun with the same folder resumes)")->type_name("DIR");
   app->add_option("--trial", options->trial, "Replay one trial alone and print its record (no files written)")
       ->check(CLI::NonNegativeNumber);
+  app->add_option("--trace", options->trace, "With --trial: write a CSV of every control step (phase, TCPs, gripper)")
+      ->type_name("FILE.csv");
   app->add_option("--images", options->images, "Annotated depth images of the first trials in the report")
       ->check(CLI::Range(0, 10000));
   return app;
@@ -206,8 +208,15 @@ int RunSimulate(const SimulateOptions& options, const std::string& command_line,
 
   if (options.trial >= 0) {
     const diagrams::PickSimulation simulation(configs.front(), catalogue, options.seed);
+    diagrams::PickTrialArtifacts artifacts;
+    if (!options.trace.empty()) artifacts.trace.emplace();
     const auto result = systems::RunTrial<diagrams::PickTrialRecord>(
-        options.seed, options.trial, [&](const systems::TrialInfo& info) { return simulation.RunTrial(info); });
+        options.seed, options.trial, [&](const systems::TrialInfo& info) { return simulation.RunTrial(info, &artifacts); });
+    if (!options.trace.empty()) {
+      std::string csv = diagrams::PickTrialArtifacts::TraceHeader() + "\n";
+      for (const std::string& line : *artifacts.trace) csv += line + "\n";
+      WriteTextFile(options.trace, csv);
+    }
     out << (result.ok() ? diagrams::TrialRecordToJsonLine(*result.record) : "{\"error\": \"" + result.error + "\"}")
         << "\n";
     return result.ok() ? 0 : 1;

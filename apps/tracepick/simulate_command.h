@@ -20,6 +20,7 @@ struct SimulateOptions {
   std::string out{"out/simulate"};
   std::int64_t trial{-1};  ///< >= 0: replay this trial alone, print its record
   int images{12};          ///< annotated depth images of the first trials in the report
+  std::string trace;       ///< with --trial: a CSV trace of every control step
 };
 
 /// Adds `simulate`: the Monte-Carlo evaluation of the pick diagram (diagrams/pick_simulation.h)

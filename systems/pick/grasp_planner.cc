@@ -56,13 +56,26 @@ const char* to_string(GraspPlans::Status status) {
 void GraspPlannerConfig::Validate() const {
   RequireNonNegative("jaw_quality_weight", jaw_quality_weight);
   RequirePositive("pre_grasp_distance", pre_grasp_distance);
+  RequirePositive("max_roi_distance", max_roi_distance);
+  RequireNonNegative("min_pad_holding_force", min_pad_holding_force);
+  RequirePositive("pad_pressure_difference", pad_pressure_difference);
   RequireNonNegative("suction_press", suction_press);
+  RequireNonNegative("suction_max_tilt", suction_max_tilt);
+  if (suction_max_tilt >= 0.5 || suction_tilt_directions < 0) {
+    throw std::invalid_argument("GraspPlannerConfig: suction_max_tilt must be < 0.5 rad and suction_tilt_directions >= 0");
+  }
   RequirePositive("pad_flatness_rms", pad_flatness_rms);
   if (!(pad_min_inlier_share > 0.0 && pad_min_inlier_share <= 1.0)) {
     throw std::invalid_argument("GraspPlannerConfig: pad_min_inlier_share must be in (0, 1], got " +
                                 std::to_string(pad_min_inlier_share));
   }
+  if (rim_samples < 3) throw std::invalid_argument("GraspPlannerConfig: rim_samples must be >= 3");
+  RequirePositive("rim_tolerance", rim_tolerance);
+  if (rim_max_misses < 0 || rim_max_misses >= rim_samples) {
+    throw std::invalid_argument("GraspPlannerConfig: rim_max_misses must be in [0, rim_samples)");
+  }
   RequireNonNegative("jaw_clearance", jaw_clearance);
+  RequireNonNegative("jaw_min_clearance", jaw_min_clearance);
   RequirePositive("jaw_max_opening", jaw_max_opening);
   RequirePositive("jaw_max_grip_depth", jaw_max_grip_depth);
   RequireNonNegative("jaw_min_grip_depth", jaw_min_grip_depth);
@@ -88,6 +101,7 @@ GraspPlanner::GraspPlanner(std::shared_ptr<const PickMotionPlanner> motion, Gras
   DeclareAbstractInputPort("candidates", perception::GraspCandidates{});
   DeclareAbstractInputPort(plants::port_names::kCameraFrame, plants::CameraFrame{});
   DeclareVectorInputPort("q", 6);
+  DeclareVectorInputPort("roi_center", 2, systems::InputPortOptions{false});
   DeclareAbstractOutputPort("plans", &GraspPlanner::CalcPlans);
 }
 
@@ -95,11 +109,14 @@ void GraspPlanner::CalcPlans(const systems::Context& context, GraspPlans* plans)
   const auto& candidates = get_input_port(0).Eval<perception::GraspCandidates>(context);
   auto frame = std::make_shared<const plants::CameraFrame>(get_input_port(1).Eval<plants::CameraFrame>(context));
   const motion::Vector6d q = get_input_port(2).Eval(context);
-  *plans = Plan(candidates, std::move(frame), q);
+  std::optional<Eigen::Vector2d> roi;
+  if (get_input_port(3).HasValue(context)) roi = Eigen::Vector2d(get_input_port(3).Eval(context));
+  *plans = Plan(candidates, std::move(frame), q, roi);
 }
 
 GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
-                              std::shared_ptr<const plants::CameraFrame> frame, const motion::Vector6d& q) const {
+                              std::shared_ptr<const plants::CameraFrame> frame, const motion::Vector6d& q,
+                              std::optional<Eigen::Vector2d> roi_center) const {
   GraspPlans result;
   result.frame = frame;
   if (!frame || frame->depth.width() <= 1 || frame->depth.CountValid() == 0) {
@@ -131,12 +148,28 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
                      to_string(config_.gripper) + "' may use";
     return result;
   }
+  // The surface point the operator touched (median depth around the ROI pixel), if known.
+  std::optional<Eigen::Vector3d> roi_point;
+  if (roi_center && roi_center->allFinite()) {
+    const int u = static_cast<int>(std::lround(roi_center->x())), v = static_cast<int>(std::lround(roi_center->y()));
+    if (frame->depth.Contains(u, v)) {
+      const float d = frame->depth.MedianDepth(u, v, 3);
+      if (d > 0.0f && std::isfinite(d)) {
+        roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), d, frame->X_RC, frame->intrinsics);
+      }
+    }
+  }
   for (const Option& option : options) {
     if (static_cast<int>(result.plans.size()) >= config_.max_plans) break;
     std::string why;
     std::optional<GraspPlan> plan =
         option.jaw ? PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why)
                    : PlanSuction(candidates.suction[option.index], option.index, *frame, q, &why);
+    if (plan && roi_point && (plan->p_RS - *roi_point).norm() > config_.max_roi_distance) {
+      why = Mm((plan->p_RS - *roi_point).norm()) + " from the touched point (more than " +
+            Mm(config_.max_roi_distance) + "): likely another part";
+      plan.reset();
+    }
     if (plan) {
       plan->score = option.score;
       result.plans.push_back(std::move(*plan));
@@ -168,6 +201,11 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
   }
   std::string reasons;
   for (const plants::PadSize pad : pads) {
+    const double r = 0.5 * plants::PadDiameter(pad);
+    if (M_PI * r * r * config_.pad_pressure_difference < config_.min_pad_holding_force) {
+      reasons += std::string("pad ") + plants::PadName(pad) + ": too weak for the heaviest part; ";
+      continue;
+    }
     GraspPoseSolverConfig pose = config_.pose;
     pose.tool = GraspTool::kSuction;
     pose.radius_unit = RadiusUnit::kMetres;
@@ -187,6 +225,12 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
                  std::to_string(static_cast<int>(100 * share)) + " % inliers); ";
       continue;
     }
+    const int misses = CountRimMisses(solved, 0.5 * plants::PadDiameter(pad), frame);
+    if (misses > config_.rim_max_misses) {
+      reasons += name + ": " + std::to_string(misses) + " of " + std::to_string(config_.rim_samples) +
+                 " rim points off the surface; ";
+      continue;
+    }
     GraspPlan plan;
     plan.tool = GraspTool::kSuction;
     plan.pad = pad;
@@ -200,6 +244,18 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
     plan.X_RT_pre = MovedAlongZ(solved.X_RT, -config_.pre_grasp_distance);
     std::string motion_why;
     if (FinishPlan(q, /*free_yaw=*/true, &plan, &motion_why)) return plan;
+    // Blocked (a bin wall next to the part): tilt the approach about the pad centre, within what
+    // the pad's seal tolerates, in a few directions.
+    for (int k = 0; k < config_.suction_tilt_directions && config_.suction_max_tilt > 0.0; ++k) {
+      const double a = 2.0 * M_PI * k / config_.suction_tilt_directions;
+      const Eigen::AngleAxisd tilt(config_.suction_max_tilt, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+      GraspPlan tilted = plan;
+      const Eigen::Isometry3d X_RS = MovedAlongZ(solved.X_RT, 0.0) * tilt;  // tilted about the surface point
+      tilted.X_RT = MovedAlongZ(X_RS, config_.suction_press);
+      tilted.X_RT_pre = MovedAlongZ(X_RS, -config_.pre_grasp_distance);
+      std::string tilted_why;
+      if (FinishPlan(q, /*free_yaw=*/true, &tilted, &tilted_why)) return tilted;
+    }
     // Another pad does not change the reachability: stop here.
     *why = name + ": " + motion_why;
     return std::nullopt;
@@ -221,11 +277,11 @@ std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate&
   }
   // Width in metres at the surface's depth (the width channel is in image pixels).
   const double width = c.width_px * solved.depth / frame.intrinsics.fx();
-  const double opening = width + 2.0 * config_.jaw_clearance;
-  if (opening > config_.jaw_max_opening) {
-    *why = "part " + Mm(width) + " wide: too wide for the jaw (" + Mm(config_.jaw_max_opening) + " with clearance)";
+  if (width > config_.jaw_max_opening - config_.jaw_min_clearance) {
+    *why = "part " + Mm(width) + " wide: too wide for the jaw (" + Mm(config_.jaw_max_opening) + " opening)";
     return std::nullopt;
   }
+  const double opening = std::min(config_.jaw_max_opening, width + 2.0 * config_.jaw_clearance);
   // Grip depth: the fingers go down beside the part as far as the depth image shows free space
   // at their landing spots (a hole counts as free), at most jaw_max_grip_depth.
   const Eigen::Vector3d closing = solved.X_RT.linear().col(0);
@@ -266,6 +322,29 @@ std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate&
   plan.X_RT_pre = MovedAlongZ(X_tcp, -config_.pre_grasp_distance);
   if (!FinishPlan(q, /*free_yaw=*/false, &plan, why)) return std::nullopt;
   return plan;
+}
+
+int GraspPlanner::CountRimMisses(const GraspPoseResult& solved, double radius, const plants::CameraFrame& frame) const {
+  const Eigen::Vector3d x = solved.X_RT.linear().col(0), y = solved.X_RT.linear().col(1);
+  int misses = 0;
+  for (int k = 0; k < config_.rim_samples; ++k) {
+    const double a = 2.0 * M_PI * k / config_.rim_samples;
+    const Eigen::Vector3d rim = solved.p_RT + radius * (std::cos(a) * x + std::sin(a) * y);
+    const perception::PixelProjection pixel = perception::RobotPointToPixel(rim, frame.X_RC, frame.intrinsics);
+    const int u = static_cast<int>(std::lround(pixel.uv.x())), v = static_cast<int>(std::lround(pixel.uv.y()));
+    if (!pixel.ok() || !frame.depth.Contains(u, v)) {
+      ++misses;
+      continue;
+    }
+    const float d = frame.depth.MedianDepth(u, v, 1);
+    if (!(d > 0.0f) || !std::isfinite(d)) {
+      ++misses;
+      continue;
+    }
+    const Eigen::Vector3d seen = perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
+    if (std::abs((seen - solved.p_RT).dot(solved.normal_R)) > config_.rim_tolerance) ++misses;
+  }
+  return misses;
 }
 
 bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPlan* plan, std::string* why) const {

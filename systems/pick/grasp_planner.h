@@ -68,22 +68,44 @@ struct GraspPlannerConfig {
   /// Pose solver settings (tool and radius are set per candidate).
   GraspPoseSolverConfig pose;
   /// The pre-grasp pose is this far back from the grip along the approach (m).
-  double pre_grasp_distance{0.06};
+  double pre_grasp_distance{0.04};
   /// The pad is pushed this far past the measured surface (m): the seal forms within 2 mm.
   double suction_press{0.002};
+  /// When the straight-down approach is blocked (a wall, the arm), the pad axis may tilt this far
+  /// (rad) from the surface normal, tried in this many directions (the seal tolerates ~30 deg).
+  double suction_max_tilt{0.26};
+  int suction_tilt_directions{6};
   /// Largest plane residual (m RMS) over a pad's disc for that pad to count as flat. Above the
   /// camera's noise: the D435's depth noise is ~0.8 mm RMS at 0.45 m.
   double pad_flatness_rms{0.002};
   /// Fewest plane inliers, as a share of the disc's valid depths, for a flat pad disc.
   double pad_min_inlier_share{0.9};
-  /// Jaw: clearance added to each side of the proposed width (m), and the jaw's range (m).
+  /// Pads whose holding force (pad area x pad_pressure_difference) is below this (N) are not
+  /// used: set it from the heaviest part the cell handles x g x a safety factor (a vacuum
+  /// gripper cannot weigh a part before lifting it). 0 = any pad.
+  double min_pad_holding_force{0.0};
+  double pad_pressure_difference{0.8e5};  ///< Pa at full strength (the gripper's ejector)
+  /// The pad's rim must lie on the surface, as the plant's seal test demands: rim_samples points
+  /// on the pad's circle in the fitted plane are looked up in the depth image; each must be within
+  /// rim_tolerance (m) of the plane (a hole or an edge counts as a miss); at most rim_max_misses
+  /// may miss (noise).
+  int rim_samples{36};
+  double rim_tolerance{0.0025};
+  int rim_max_misses{2};
+  /// Jaw: clearance added to each side of the proposed width (m, as far as the opening allows),
+  /// the least total clearance (m) for a part to count as fitting, and the jaw's range (m).
   double jaw_clearance{0.006};
+  double jaw_min_clearance{0.002};
   double jaw_max_opening{0.04};
   /// Jaw: deepest grip below the surface point (m), and the gap kept above what the depth image
   /// shows beside the part (where the fingers land), m.
   double jaw_max_grip_depth{0.02};
   double jaw_min_grip_depth{0.004};
   double jaw_floor_clearance{0.003};
+  /// Operator guidance: with the roi_center input connected, a candidate whose surface point lies
+  /// farther than this (m) from the surface point under the ROI pixel is refused — the operator
+  /// chose this part, and a point this far off is likely on a neighbour.
+  double max_roi_distance{0.03};
   /// Candidates tried per list, and executable plans kept.
   int max_candidates{6};
   int max_plans{4};
@@ -95,7 +117,8 @@ struct GraspPlannerConfig {
 ///
 ///   candidates (perception::GraspCandidates) ──▶ ┌──────────────┐
 ///   camera_frame (plants::CameraFrame)        ──▶ │ GraspPlanner │ ──▶ plans (GraspPlans)
-///   q (6, rad: the arm now, the IK seed)      ──▶ └──────────────┘
+///   q (6, rad: the arm now, the IK seed)      ──▶ │              │
+///   roi_center (2: u, v px; optional)         ──▶ └──────────────┘
 ///
 /// The gripper policy orders the candidates (suction-only, jaw-only, or both merged by quality:
 /// gripper switching); each is solved by GraspPoseSolver (plane fit around the pixel, approach
@@ -111,7 +134,7 @@ class GraspPlanner final : public systems::LeafSystem {
   const GraspPlannerConfig& config() const { return config_; }
   /// The planning without ports (for tests and tools).
   GraspPlans Plan(const perception::GraspCandidates& candidates, std::shared_ptr<const plants::CameraFrame> frame,
-                  const motion::Vector6d& q) const;
+                  const motion::Vector6d& q, std::optional<Eigen::Vector2d> roi_center = std::nullopt) const;
 
  private:
   struct Option;  // one candidate in policy order
@@ -122,6 +145,7 @@ class GraspPlanner final : public systems::LeafSystem {
   std::optional<GraspPlan> PlanJaw(const perception::GraspCandidate& c, int index, const plants::CameraFrame& frame,
                                    const motion::Vector6d& q, std::string* why) const;
   bool FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPlan* plan, std::string* why) const;
+  int CountRimMisses(const GraspPoseResult& solved, double radius, const plants::CameraFrame& frame) const;
 
   std::shared_ptr<const PickMotionPlanner> motion_;
   GraspPlannerConfig config_;

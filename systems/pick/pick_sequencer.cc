@@ -56,6 +56,18 @@ std::vector<Eigen::VectorXd> Reversed(std::vector<Eigen::VectorXd> path) {
   return path;
 }
 
+// A smaller pad holds less (force ~ area) and peels at a smaller moment (~ force x radius):
+// move it gentler (accelerations scale with the square of the speed factor).
+double PayloadSpeedFactor(const GraspPlan& plan) {
+  if (plan.tool != GraspTool::kSuction) return 1.0;
+  switch (plan.pad) {
+    case plants::PadSize::kLarge: return 1.0;
+    case plants::PadSize::kMedium: return 0.6;
+    case plants::PadSize::kSmall: return 0.4;
+  }
+  return 1.0;
+}
+
 enum InputIndex { kTouch, kTracking, kRoi, kJoints, kGripper, kPlans, kMotionStatus };
 
 }  // namespace
@@ -66,6 +78,7 @@ void PickSequencerConfig::Validate() const {
   if (!place_point_R.allFinite()) throw std::invalid_argument("PickSequencerConfig: place_point_R is not finite");
   RequirePositive("view_height", view_height);
   RequirePositive("lift_height", lift_height);
+  if (!std::isfinite(min_lift_z)) throw std::invalid_argument("PickSequencerConfig: min_lift_z is not finite");
   RequirePositive("settle_time", settle_time);
   RequirePositive("release_time", release_time);
   RequirePositive("capture_retry_delay", capture_retry_delay);
@@ -178,7 +191,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       s->gripper = plants::GripperCommand{};
       if (plan().tool == GraspTool::kSuction) {
         s->gripper.pad = plan().pad;
-        s->gripper.distance_mm = 40;
+        s->gripper.distance_mm = 0;  // fingers together: the smallest footprint beside the pad
       } else {
         s->gripper.outside_grip = true;
         s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
@@ -331,10 +344,10 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         // Lift: a joint move to the pose lift_height straight above (short, so nearly straight;
         // timed point-to-point, which is much faster than following dense line samples).
         Eigen::Isometry3d X_up = motion_->CalcFramePose(plan().tcp_frame(), q);
-        X_up.translation().z() += config_.lift_height;
+        X_up.translation().z() = std::max(X_up.translation().z() + config_.lift_height, config_.min_lift_z);
         const FrameIk up = motion_->Solve(plan().tcp_frame(), X_up, q);
         if (up.ok) {
-          request_motion({up.q}, false, config_.lift_speed);
+          request_motion({up.q}, false, config_.lift_speed * PayloadSpeedFactor(plan()));
         } else {
           request_motion(Reversed(plan().approach), true, config_.lift_speed);  // back out the way it came
         }
@@ -373,7 +386,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
           finish(false, PickCause::kPlaceUnreachable, "path to the place pose: " + path.reason);
           return;
         }
-        request_motion(path.waypoints, false, config_.transfer_speed);
+        request_motion(path.waypoints, false, config_.transfer_speed * PayloadSpeedFactor(plan()));
         enter(PickPhase::kTransfer, 30.0);
       } else {
         s->gripper.activate_module = false;

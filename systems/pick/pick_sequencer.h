@@ -23,7 +23,10 @@ struct PickSequencerConfig {
   /// The TCP (of the tool used) at the release, tool pointing down; the part drops from here.
   Eigen::Vector3d place_point_R{0.3, 0.6, 0.15};
   double view_height{0.45};   ///< m, camera above the touched point at the capture
-  double lift_height{0.15};   ///< m, straight up from the grip
+  double lift_height{0.15};   ///< m, straight up from the grip ...
+  /// ... and at least up to this TCP height (m, in R), so a held part clears the bin walls before
+  /// the transfer (the builder sets the bin rim + a part's height).
+  double min_lift_z{0.0};
   double settle_time{0.1};    ///< s at the view pose before the capture
   double release_time{0.3};   ///< s for the part to leave the gripper
   int max_attempts{3};        ///< grasp attempts (next plan after a failed grip)
@@ -38,7 +41,9 @@ struct PickSequencerConfig {
   int jaw_force_n{10};              ///< 1-10 N (table 4.2)
   int jaw_speed_mm_s{120};          ///< 2-120 mm/s
   /// Speed scales (0, 1] of the motions: approach and retreat, lift, transfer, other moves.
-  double approach_speed{0.3};
+  /// Lift and transfer with the M / S pad run at a further 0.6 / 0.4 of theirs (smaller pads
+  /// hold less and peel sooner).
+  double approach_speed{0.4};
   double lift_speed{0.4};
   double transfer_speed{0.5};
   double move_speed{1.0};

@@ -252,10 +252,36 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
       best_face = faces[k];
     }
   }
-  if (!good.empty()) {
+  // A person touches what they can see and reach from above: a point with another part (or an
+  // overhang of this one) less than 10 cm above it is not a choice.
+  const auto covered = [&](const Eigen::Vector3d& point) {
+    const Eigen::Vector3d from = point + 0.001 * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d to = point + 0.1 * Eigen::Vector3d::UnitZ();
+    for (const auto& other : parts) {
+      const auto it = types_.find(other.type);
+      if (it == types_.end()) continue;
+      const TriangleMesh& m = it->second.mesh;
+      for (const Eigen::Vector3i& tri : m.triangles) {
+        if (SegmentHitsTriangle(from, to, other.X_RP * m.vertices[tri[0]], other.X_RP * m.vertices[tri[1]],
+                                other.X_RP * m.vertices[tri[2]])) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  while (!good.empty()) {
     const auto i = std::min(good.size() - 1, static_cast<size_t>(rng->Uniform() * good.size()));
-    best_point = good[i].first;
-    best_face = good[i].second;
+    if (!covered(good[i].first)) {
+      best_point = good[i].first;
+      best_face = good[i].second;
+      break;
+    }
+    good.erase(good.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  if (good.empty() && covered(best_point)) {
+    out.reason = "part " + std::to_string(part->id) + " ('" + part->type + "') has no up-facing point that is not covered";
+    return out;
   }
   const Eigen::Vector3i& t = mesh.triangles[best_face];
   const Eigen::Vector3d n_R =

@@ -250,14 +250,24 @@ TEST_F(CliTest, CalibrateTracepenRecoversAKnownTransform) {
   EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
 }
 
+// Without --servo: the pick diagram of `tracepick simulate`, every block named.
+TEST_F(CliTest, DiagramDrawsThePickDiagram) {
+  const Outcome dot = Tracepick({"diagram", "--out", (dir_ / "pick.dot").string()});
+  ASSERT_EQ(dot.exit_code, 0) << dot.err;
+  const std::string text = ReadFile(dir_ / "pick.dot");
+  for (const char* block : {"plant", "pen", "proposer", "grasp_planner", "sequencer", "trajectory", "roi", "camera_faults"}) {
+    EXPECT_NE(text.find(block), std::string::npos) << block;
+  }
+}
+
 TEST_F(CliTest, DiagramWritesDotAndSvg) {
-  const Outcome dot = Tracepick({"diagram", "--out", (dir_ / "sub" / "servo.dot").string()});
+  const Outcome dot = Tracepick({"diagram", "--servo", "--out", (dir_ / "sub" / "servo.dot").string()});
   ASSERT_EQ(dot.exit_code, 0) << dot.err;
   const std::string text = ReadFile(dir_ / "sub" / "servo.dot");
   EXPECT_EQ(text.rfind("digraph", 0), 0u);
   EXPECT_NE(text.find("MassSpringDamperPlant"), std::string::npos);
   if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "Graphviz 'dot' is not installed";
-  const Outcome svg = Tracepick({"diagram", "--out", (dir_ / "servo.svg").string()});
+  const Outcome svg = Tracepick({"diagram", "--servo", "--out", (dir_ / "servo.svg").string()});
   ASSERT_EQ(svg.exit_code, 0) << svg.err;
   EXPECT_NE(ReadFile(dir_ / "servo.svg").find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / ("servo.svg." + std::to_string(::getpid()) + ".dot")));
@@ -267,7 +277,7 @@ TEST_F(CliTest, DiagramWritesDotAndSvg) {
 }
 
 TEST_F(CliTest, WithoutGraphvizSvgFailsClearlyAndTheDemoSkipsIt) {
-  const Outcome svg = Tracepick({"diagram", "--out", (dir_ / "servo.svg").string()}, "PATH=/nonexistent");
+  const Outcome svg = Tracepick({"diagram", "--servo", "--out", (dir_ / "servo.svg").string()}, "PATH=/nonexistent");
   EXPECT_EQ(svg.exit_code, 1);
   EXPECT_NE(svg.err.find("Graphviz 'dot' is not on PATH"), std::string::npos) << svg.err;
   const fs::path out = dir_ / "demo";

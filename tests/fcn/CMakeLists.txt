@@ -18,4 +18,4 @@ add_dependencies(fcn_commands_test tracepick_cli)
 
 # The shipped models under models/fcn/ (found through motion::FindModelFile), on rendered pick views.
 tracepick_add_test(shipped_model_test shipped_model_test.cc)
-target_link_libraries(shipped_model_test PRIVATE tracepick_fcn tracepick_bullet)
+target_link_libraries(shipped_model_test PRIVATE tracepick_fcn tracepick_synthetic)

@@ -66,6 +66,30 @@ TEST(OperatorModelTest, TopmostSkipsAPartWithNoFaceUp) {
   EXPECT_NE(t.part_id, 2);
 }
 
+// A part lying across another covers it: the operator touches only what is free from above.
+TEST(OperatorModelTest, NeverTouchesACoveredPoint) {
+  OperatorConfig config;
+  config.policy = TargetPolicy::kNamed;
+  config.named_id = 3;  // the 50 x 50 mm plate at (0.6, -0.2)
+  plants::PartPoses parts = Scene();
+  // A box (80 x 60 x 20 mm) lying on the plate (100 x 100 x 5 mm), 12 mm off its centre.
+  parts.push_back({4, "box", Eigen::Isometry3d(Eigen::Translation3d(0.612, -0.2, 0.005))});
+  RandomGenerator rng(8);
+  for (int i = 0; i < 50; ++i) {
+    const TouchSample t = OperatorModel(config, Meshes()).Touch(parts, &rng);
+    ASSERT_TRUE(t.ok) << t.reason;
+    const bool under_box = t.p_R_intended.x() > 0.572 && t.p_R_intended.x() < 0.652 &&
+                           t.p_R_intended.y() > -0.23 && t.p_R_intended.y() < -0.17;
+    EXPECT_FALSE(under_box) << t.p_R_intended.transpose();
+  }
+  // Covered everywhere: no touch, and the reason says so.
+  parts.push_back({5, "plate", Eigen::Isometry3d(Eigen::Translation3d(0.6, -0.2, 0.04))});
+  config.named_id = 3;
+  const TouchSample none = OperatorModel(config, Meshes()).Touch(parts, &rng);
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.reason.find("covered"), std::string::npos) << none.reason;
+}
+
 TEST(OperatorModelTest, TouchPointsFollowTheConfiguredErrorDistribution) {
   // Placement: 3 mm per tangent axis, no tracker noise. The pen's reported point, mapped to R,
   // minus the intended point must have zero mean, sigma 3 mm in x and y, nothing in z.

@@ -239,10 +239,10 @@ CollisionFreePathResult PlanCollisionFreePath(CollisionChecker* checker, const E
 
   auto planner = std::make_shared<og::RRTConnect>(si);
   planner->setRange(options.planner_range);
-  // Linear nearest-neighbour search is exact and has no randomness of its own (GNAT has).
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   planner->setProblemDefinition(problem);
-  planner->setup();
+  // Linear nearest-neighbour search is exact and has no randomness of its own (GNAT has).
+  // setNearestNeighbors also runs the planner's setup (a second setup() only warns).
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
 
   int iterations = 0;
   const int budget = options.max_planner_iterations;

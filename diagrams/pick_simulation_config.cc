@@ -7,58 +7,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "tracepick/common/strict_yaml_reader.h"
 #include "tracepick/systems/motion/kinematics/joint_limits.h"
 
 namespace tracepick::diagrams {
 namespace {
 
-// Strict YAML reading: unknown keys and wrong types are errors naming the file and the key.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error(source_ + ": " + key + ": " + what);
-  }
-  void Keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) const {
-    if (!n) return;
-    if (!n.IsMap()) Fail(where.empty() ? "(top level)" : where, "must be a mapping");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(where.empty() ? k : where + "." + k, "unknown key (known: " + list + ")");
-      }
-    }
-  }
-  template <typename T>
-  void Get(const YAML::Node& n, const char* key, const std::string& where, T* out) const {
-    if (!n || !n[key]) return;
-    try {
-      *out = n[key].as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(where + "." + key, "cannot read '" + YAML::Dump(n[key]) + "' as " + TypeName<T>());
-    }
-  }
-  void GetVec3(const YAML::Node& n, const char* key, const std::string& where, Eigen::Vector3d* out) const {
-    if (!n || !n[key]) return;
-    std::vector<double> v;
-    Get(n, key, where, &v);
-    if (v.size() != 3) Fail(where + "." + key, "expected [x, y, z], got " + std::to_string(v.size()) + " numbers");
-    *out = Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-
- private:
-  template <typename T>
-  static const char* TypeName() {
-    if constexpr (std::is_same_v<T, bool>) return "true/false";
-    if constexpr (std::is_same_v<T, int>) return "an integer";
-    if constexpr (std::is_same_v<T, double>) return "a number";
-    if constexpr (std::is_same_v<T, std::string>) return "text";
-    return "a list";
-  }
-  std::string source_;
-};
+using Reader = StrictYamlReader;
 
 void RequireProbability(const char* field, double p) {
   if (!(p >= 0.0 && p <= 1.0)) {
@@ -115,13 +70,13 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   if (!root || root.IsNull()) return c;
   r.Keys(root, "", {"policy", "models", "scene", "gripper", "poses", "motion", "sequencer", "operator", "faults", "trial"});
   std::string text_value;
-  try {
-    if (root["policy"]) {
-      r.Get(root, "policy", "", &text_value);
+  if (root["policy"]) {
+    r.Get(root, "policy", "", &text_value);
+    try {
       c.policy = ParseProposerPolicy(text_value);
+    } catch (const std::invalid_argument& e) {
+      r.Fail("policy", e.what());
     }
-  } catch (const std::invalid_argument& e) {
-    r.Fail("policy", e.what());
   }
   const YAML::Node models = root["models"];
   r.Keys(models, "models", {"suction", "grasp"});
@@ -138,17 +93,21 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   const YAML::Node gripper = root["gripper"];
   r.Keys(gripper, "gripper", {"policy", "pad", "jaw_quality_weight", "suction_press", "pad_flatness_rms", "jaw_force_n",
                               "min_pad_force_n", "max_roi_distance"});
-  try {
-    if (gripper && gripper["policy"]) {
-      r.Get(gripper, "policy", "gripper", &text_value);
+  if (gripper && gripper["policy"]) {
+    r.Get(gripper, "policy", "gripper", &text_value);
+    try {
       c.planner.gripper = pick::ParseGripperPolicy(text_value);
+    } catch (const std::invalid_argument& e) {
+      r.Fail("gripper.policy", e.what());
     }
-    if (gripper && gripper["pad"]) {
-      r.Get(gripper, "pad", "gripper", &text_value);
+  }
+  if (gripper && gripper["pad"]) {
+    r.Get(gripper, "pad", "gripper", &text_value);
+    try {
       c.planner.pad = pick::ParsePadPolicy(text_value);
+    } catch (const std::invalid_argument& e) {
+      r.Fail("gripper.pad", e.what());
     }
-  } catch (const std::invalid_argument& e) {
-    r.Fail("gripper", e.what());
   }
   r.Get(gripper, "jaw_quality_weight", "gripper", &c.planner.jaw_quality_weight);
   r.Get(gripper, "suction_press", "gripper", &c.planner.suction_press);
@@ -226,7 +185,7 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
 
 PickSimulationConfig LoadPickSimulationConfig(const std::string& path) {
   std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open the config file");
+  if (!file) throw std::invalid_argument(path + ": cannot open the config file");
   std::stringstream text;
   text << file.rdbuf();
   return ParsePickSimulationConfig(text.str(), path);

@@ -55,8 +55,8 @@ struct PickSimulationConfig {
   void Validate() const;
 };
 
-/// Reads a YAML (or JSON) file over the defaults. Throws std::runtime_error naming the file, the
-/// key and the problem: an unknown key, a wrong type, a value out of range.
+/// Reads a YAML (or JSON) file over the defaults. Throws std::invalid_argument naming the file,
+/// the key and the problem: an unknown key, a wrong type, a value out of range, no such file.
 PickSimulationConfig LoadPickSimulationConfig(const std::string& path);
 /// The same from text (`source` names it in errors).
 PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const std::string& source);

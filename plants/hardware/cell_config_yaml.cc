@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tracepick/common/strict_yaml_reader.h"
 #include "tracepick/plants/hardware/depth_replay.h"
 #include "tracepick/systems/motion/kinematics/joint_limits.h"
 #include "tracepick/systems/motion/kinematics/kinematic_chain.h"
@@ -18,52 +19,9 @@
 namespace tracepick::hardware {
 namespace {
 
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    throw std::invalid_argument(source_ + ": " + key + ": " + what);
-  }
-  // Rejects unknown keys (a typo would otherwise silently keep a default, on a real arm).
-  void Keys(const YAML::Node& n, const std::string& where, const std::set<std::string>& allowed) const {
-    if (!n) return;
-    if (!n.IsMap()) Fail(where, "must be a mapping");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(where.empty() ? k : where + "." + k, "unknown key (known: " + list + ")");
-      }
-    }
-  }
-  template <typename T>
-  void Get(const YAML::Node& n, const char* key, const std::string& where, T* out) const {
-    if (!n || !n[key]) return;
-    try {
-      *out = n[key].as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(where + "." + key, "cannot read '" + YAML::Dump(n[key]) + "'");
-    }
-  }
-  void Positive(double v, const std::string& key) const {
-    if (!(v > 0)) Fail(key, std::to_string(v) + " must be > 0");
-  }
-
- private:
-  std::string source_;
-};
-
-Eigen::Vector3d Vec3(const Reader& r, const YAML::Node& n, const std::string& key) {
-  std::vector<double> v;
-  try {
-    v = n.as<std::vector<double>>();
-  } catch (const YAML::Exception&) {
-    r.Fail(key, "expected [x, y, z]");
-  }
-  if (v.size() != 3) r.Fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
-  return {v[0], v[1], v[2]};
-}
+// Strict reading: unknown keys are errors (a typo would otherwise silently keep a default, on a
+// real arm).
+using Reader = StrictYamlReader;
 
 }  // namespace
 
@@ -123,8 +81,8 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
   }
   if (const YAML::Node ws = robot["workspace"]) {
     r.Keys(ws, "robot.workspace", {"min", "max"});
-    if (ws["min"]) c.robot.limits.workspace_min = Vec3(r, ws["min"], "robot.workspace.min");
-    if (ws["max"]) c.robot.limits.workspace_max = Vec3(r, ws["max"], "robot.workspace.max");
+    if (ws["min"]) c.robot.limits.workspace_min = r.Vec3(ws["min"], "robot.workspace.min");
+    if (ws["max"]) c.robot.limits.workspace_max = r.Vec3(ws["max"], "robot.workspace.max");
   }
   try {
     c.robot.limits.Validate();

@@ -52,7 +52,7 @@ TEST(PickSimulationConfigTest, BadInputNamesFileKeyAndProblem) {
       {"scene: {parts_per_bin: many}\n", "scene.parts_per_bin: cannot read 'many' as an integer"},
       {"policy: magic\n", "unknown policy 'magic'"},
       {"gripper: {policy: both}\n", "unknown gripper policy 'both'"},
-      {"poses: {place: [1, 2]}\n", "poses.place: expected [x, y, z]"},
+      {"poses: {place: [1, 2]}\n", "poses.place: expected 3 numbers, got 2"},
       {"faults: {camera_drop: 2}\n", "drop_probability must be in [0, 1]"},
       {"scene: {pool: 0}\n", "scene.pool must be >= 1"},
       {"motion: {joint_limits: nope}\n", "nope"},
@@ -62,10 +62,10 @@ TEST(PickSimulationConfigTest, BadInputNamesFileKeyAndProblem) {
   };
   for (const auto& [text, message] : cases) {
     SCOPED_TRACE(text);
-    TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig(text, "bad.yaml"), std::runtime_error, message);
-    TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig(text, "bad.yaml"), std::runtime_error, "bad.yaml");
+    TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig(text, "bad.yaml"), std::invalid_argument, message);
+    TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig(text, "bad.yaml"), std::invalid_argument, "bad.yaml");
   }
-  TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPickSimulationConfig("/nonexistent/sim.yaml"), std::runtime_error,
+  TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPickSimulationConfig("/nonexistent/sim.yaml"), std::invalid_argument,
                                   "/nonexistent/sim.yaml: cannot open");
 }
 

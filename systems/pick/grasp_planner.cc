@@ -57,9 +57,12 @@ void GraspPlannerConfig::Validate() const {
   RequireNonNegative("jaw_quality_weight", jaw_quality_weight);
   RequirePositive("pre_grasp_distance", pre_grasp_distance);
   RequirePositive("max_roi_distance", max_roi_distance);
+  RequirePositive("max_roi_height_step", max_roi_height_step);
   RequireNonNegative("min_pad_holding_force", min_pad_holding_force);
   RequirePositive("pad_pressure_difference", pad_pressure_difference);
-  RequireNonNegative("suction_press", suction_press);
+  if (!(std::abs(suction_press) <= 0.005)) {
+    throw std::invalid_argument("GraspPlannerConfig: suction_press must be within +-5 mm, got " + std::to_string(suction_press));
+  }
   RequireNonNegative("suction_max_tilt", suction_max_tilt);
   if (suction_max_tilt >= 0.5 || suction_tilt_directions < 0) {
     throw std::invalid_argument("GraspPlannerConfig: suction_max_tilt must be < 0.5 rad and suction_tilt_directions >= 0");
@@ -152,11 +155,18 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
   std::optional<Eigen::Vector3d> roi_point;
   if (roi_center && roi_center->allFinite()) {
     const int u = static_cast<int>(std::lround(roi_center->x())), v = static_cast<int>(std::lround(roi_center->y()));
-    if (frame->depth.Contains(u, v)) {
-      const float d = frame->depth.MedianDepth(u, v, 3);
-      if (d > 0.0f && std::isfinite(d)) {
-        roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), d, frame->X_RC, frame->intrinsics);
+    // The near quartile of the depths around the pixel: the touched part's surface, not the
+    // floor seen through a bore or past an edge the pen point lies close to.
+    std::vector<float> depths;
+    for (int dv = -5; dv <= 5; ++dv) {
+      for (int du = -5; du <= 5; ++du) {
+        if (du * du + dv * dv <= 25 && frame->depth.IsValid(u + du, v + dv)) depths.push_back(frame->depth(u + du, v + dv));
       }
+    }
+    if (!depths.empty()) {
+      auto quartile = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 4);
+      std::nth_element(depths.begin(), quartile, depths.end());
+      roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), *quartile, frame->X_RC, frame->intrinsics);
     }
   }
   for (const Option& option : options) {
@@ -168,6 +178,10 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
     if (plan && roi_point && (plan->p_RS - *roi_point).norm() > config_.max_roi_distance) {
       why = Mm((plan->p_RS - *roi_point).norm()) + " from the touched point (more than " +
             Mm(config_.max_roi_distance) + "): likely another part";
+      plan.reset();
+    } else if (plan && roi_point && std::abs(plan->p_RS.z() - roi_point->z()) > config_.max_roi_height_step) {
+      why = Mm(plan->p_RS.z() - roi_point->z()) + " above the touched point (more than +-" +
+            Mm(config_.max_roi_height_step) + "): another surface";
       plan.reset();
     }
     if (plan) {
@@ -360,7 +374,7 @@ bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPla
   plan->q_pre = pre.q;
   // The end of the approach touches the part (and what it lies on): not checked for the pad; the
   // jaw's fingers go down beside the part, where the depth image showed room.
-  const double unchecked = plan->tool == GraspTool::kSuction ? config_.suction_press + 0.005 : plan->grip_depth_m;
+  const double unchecked = plan->tool == GraspTool::kSuction ? std::max(0.0, config_.suction_press) + 0.005 : plan->grip_depth_m;
   const JointPath approach = motion_->PlanLine(plan->tcp_frame(), plan->X_RT_pre, plan->X_RT, pre.q, true, unchecked);
   if (!approach.ok) {
     *why = "approach: " + approach.reason;

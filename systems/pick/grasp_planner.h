@@ -69,8 +69,11 @@ struct GraspPlannerConfig {
   GraspPoseSolverConfig pose;
   /// The pre-grasp pose is this far back from the grip along the approach (m).
   double pre_grasp_distance{0.04};
-  /// The pad is pushed this far past the measured surface (m): the seal forms within 2 mm.
-  double suction_press{0.002};
+  /// Where the approach ends, past the measured surface (m; negative: short of it). The plant's
+  /// vacuum seals with the surface up to 2 mm in front of the lip, and after the seal the pad
+  /// no longer touches the part, so pressing on would drive the part into what it lies on: stop
+  /// just short, and the depth's ~1 mm error still lands within the seal range.
+  double suction_press{-0.0005};
   /// When the straight-down approach is blocked (a wall, the arm), the pad axis may tilt this far
   /// (rad) from the surface normal, tried in this many directions (the seal tolerates ~30 deg).
   double suction_max_tilt{0.26};
@@ -106,6 +109,9 @@ struct GraspPlannerConfig {
   /// farther than this (m) from the surface point under the ROI pixel is refused — the operator
   /// chose this part, and a point this far off is likely on a neighbour.
   double max_roi_distance{0.03};
+  /// ... or whose surface point lies more than this (m) deeper or higher than the touched point
+  /// (along R's z): a step down to the floor or up onto a neighbour.
+  double max_roi_height_step{0.02};
   /// Candidates tried per list, and executable plans kept.
   int max_candidates{6};
   int max_plans{4};

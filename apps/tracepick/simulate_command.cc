@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -97,10 +98,11 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
   mc.num_trials = options.trials;
   mc.base_seed = options.seed;
   mc.num_threads = options.threads;
+  // A copy: the log grows (and its storage moves) while trials run.
+  std::map<std::int64_t, diagrams::PickTrialRecord> resumed_records;
+  for (const auto& r : log.records()) resumed_records[r.trial] = r;
   const auto trial = [&](const systems::TrialInfo& info) -> diagrams::PickTrialRecord {
-    for (const auto& r : log.records()) {
-      if (r.trial == info.index) return r;  // resumed
-    }
+    if (const auto it = resumed_records.find(info.index); it != resumed_records.end()) return it->second;
     diagrams::PickTrialArtifacts artifacts;
     diagrams::PickTrialRecord record = simulation.RunTrial(info, &artifacts);
     if (info.index < options.images && artifacts.capture && artifacts.capture->depth.width() > 1) {
@@ -146,7 +148,7 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
   return run;
 }
 
-ReportInput MakeReport(const std::vector<PolicyRun>& runs, const std::string& command_line, const fs::path& root) {
+ReportInput MakeReport(const std::vector<PolicyRun>& runs, const std::string& command_line) {
   ReportInput input;
   input.title = "tracepick simulate";
   input.command_line = command_line;
@@ -159,7 +161,6 @@ ReportInput MakeReport(const std::vector<PolicyRun>& runs, const std::string& co
       }
     }
   }
-  (void)root;
   input.diagram_svg = runs.front().diagram_svg;
   return input;
 }
@@ -227,9 +228,9 @@ int RunSimulate(const SimulateOptions& options, const std::string& command_line,
   for (const auto& config : configs) {
     const fs::path dir = configs.size() == 1 ? root : root / diagrams::to_string(config.policy);
     runs.push_back(RunPolicy(config, catalogue, options, dir, out, err, interactive));
-    if (configs.size() > 1) WritePickReport(dir / "report.html", MakeReport({runs.back()}, command_line, dir));
+    if (configs.size() > 1) WritePickReport(dir / "report.html", MakeReport({runs.back()}, command_line));
   }
-  WritePickReport(root / "report.html", MakeReport(runs, command_line, root));
+  WritePickReport(root / "report.html", MakeReport(runs, command_line));
   out << "report: " << (root / "report.html").string() << "\n";
   return 0;
 }

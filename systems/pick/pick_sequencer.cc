@@ -338,7 +338,6 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       const bool suction = plan().tool == GraspTool::kSuction;
       const double waited = t - s->phase_start;
       if (held()) {
-        // Let the jaw finish pressing before lifting (its motor ramps to the force).
         out.grip_point_R = motion_->CalcFramePose(plan().tcp_frame(), q).translation();
         out.attached_part_id = gripper.attached_part_id;
         // Lift: a joint move to the pose lift_height straight above (short, so nearly straight;

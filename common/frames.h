@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace tracepick {
 
@@ -18,6 +19,15 @@ inline Eigen::Matrix3d RotationWithZAxis(const Eigen::Vector3d& z) {
   R.col(1) = z.cross(x);
   R.col(2) = z;
   return R;
+}
+
+/// A frame at p whose z axis points straight down (-z of R), x along R's x and y along -y: a
+/// tool or camera looking down at the table (OpenCV camera: image u along x_R, v along -y_R).
+inline Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  X.translation() = p;
+  return X;
 }
 
 }  // namespace tracepick

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "tracepick/common/random_generator.h"
+#include "tracepick/common/frames.h"
 #include "tracepick/perception/fcn/fcn_predictor.h"
 #include "tracepick/perception/fcn/fcn_predictor_block.h"
 #include "tracepick/perception/proposers/analytic_grasp_proposer.h"
@@ -26,13 +27,6 @@ std::string ResolveModel(const std::string& path) {
   if (path.empty()) return "";
   if (std::filesystem::path(path).is_absolute() || std::filesystem::exists(path)) return path;
   return motion::FindModelFile(path);
-}
-
-Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  X.translation() = p;
-  return X;
 }
 
 // The cell's static obstacles for the motion planner: the table and the bin of `cell`.

@@ -264,7 +264,7 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
       const double a = 2.0 * M_PI * k / config_.suction_tilt_directions;
       const Eigen::AngleAxisd tilt(config_.suction_max_tilt, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
       GraspPlan tilted = plan;
-      const Eigen::Isometry3d X_RS = MovedAlongZ(solved.X_RT, 0.0) * tilt;  // tilted about the surface point
+      const Eigen::Isometry3d X_RS = solved.X_RT * tilt;  // tilted about the surface point
       tilted.X_RT = MovedAlongZ(X_RS, config_.suction_press);
       tilted.X_RT_pre = MovedAlongZ(X_RS, -config_.pre_grasp_distance);
       std::string tilted_why;

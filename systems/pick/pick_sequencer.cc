@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "tracepick/common/frames.h"
 #include "tracepick/systems/tracepen/pen_roi_projector.h"
 #include "tracepick/systems/tracepen/pen_types.h"
 
@@ -41,14 +42,6 @@ void RequirePositive(const char* field, double value) {
     throw std::invalid_argument(std::string("PickSequencerConfig: ") + field + " must be positive and finite, got " +
                                 std::to_string(value));
   }
-}
-
-// A frame with its z axis along -z_R at p (tool or camera looking straight down).
-Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  X.translation() = p;
-  return X;
 }
 
 std::vector<Eigen::VectorXd> Reversed(std::vector<Eigen::VectorXd> path) {

@@ -13,7 +13,6 @@ namespace tracepick::pick {
 namespace {
 
 using testing::DefaultCellPlanner;
-using testing::LookingDown;
 
 // A top-down capture 0.45 m above a 60 x 20 x 30 mm box (long side along R's x) standing on
 // the table at (0.6, 0.3): exact depth from the box's top and the table.

@@ -2,6 +2,7 @@
 // A PickMotionPlanner for the default simulated cell (UR10, table, bin), shared by the pick tests.
 #include <memory>
 
+#include "tracepick/common/frames.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 #include "tracepick/systems/pick/pick_motion_planner.h"
 
@@ -18,14 +19,6 @@ inline std::shared_ptr<const PickMotionPlanner> DefaultCellPlanner() {
     return std::make_shared<const PickMotionPlanner>(model, checker);
   }();
   return planner;
-}
-
-/// A frame with its z axis down at p (tools and the camera looking at the table).
-inline Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  X.translation() = p;
-  return X;
 }
 
 }  // namespace tracepick::pick::testing

@@ -3,6 +3,7 @@
 // real_time_factor = simulated seconds per wall-clock second.
 #include <map>
 #include <memory>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -29,22 +30,33 @@ const bullet::Scene& SettledScene(int num_parts) {
   return it->second;
 }
 
-// range(1) = 1: the parts have rested 3 s first, so the settled ones sleep (as in a plant that has
-// run a while); 0: measured right after the scene was loaded, every part awake.
+// range(1) = 0: measured right after the scene was loaded (0.2 s), its parts asleep as the scene
+// generator leaves a settled bin; 1: after 3 s more (as in a plant that has run a while);
+// 2: every part woken (PartInstance::asleep = false, measured 0.2 s after loading), as while
+// the arm works in the pile.
 void BM_PhysicsStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  bullet::CellWorld world({}, SettledScene(n).parts);
-  const int warm = state.range(1) ? 1500 : 100;
+  std::vector<bullet::PartInstance> parts = SettledScene(n).parts;
+  if (state.range(1) == 2) {
+    for (bullet::PartInstance& p : parts) p.asleep = false;
+  }
+  bullet::CellWorld world({}, parts);
+  const int warm = state.range(1) == 1 ? 1500 : 100;
   for (int i = 0; i < warm; ++i) world.StepControlPeriod();  // the servo targets stay set
-  const Eigen::VectorXd x = world.GetState();
   int sleeping = 0;
-  for (int i = 0; i < n; ++i) sleeping += x[x.size() - 20 * (n - i) + 18] == 2.0;  // ISLAND_SLEEPING
+  for (int i = 0; i < n; ++i) sleeping += world.IsPartAsleep(i);
   state.counters["sleeping_parts"] = sleeping;
   for (auto _ : state) world.StepPhysics();
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * world.config().time_step, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PhysicsStep)->Args({0, 0})->Args({5, 0})->Args({20, 0})->Args({20, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsStep)
+    ->Args({0, 0})
+    ->Args({5, 0})
+    ->Args({20, 0})
+    ->Args({20, 1})
+    ->Args({20, 2})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PlantControlPeriod(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

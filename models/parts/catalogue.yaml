@@ -16,10 +16,13 @@ parts:
       - {shape: box, size: [0.078, 0.040, 0.030]}
 
   - name: gearwheel
-    material: steel (C45), module 2.5, 50 teeth, bore 30 mm
+    # Polyamide, not steel: the thesis labels jaw grasps on this gear (table 3.2), and its jaw
+    # closes with at most 10 N (table 4.2), which holds ~8 N by friction: a steel gear of this
+    # size (2.25 kg, 22 N) could never have been grasped. PA6 is the usual plastic gear material.
+    material: polyamide (PA6), module 2.5, 50 teeth, bore 30 mm
     mesh: gearwheel.stl
     scale: 0.001
-    density: 7850
+    density: 1140
     friction: 0.4
     restitution: 0.05
     color: [108, 113, 122]

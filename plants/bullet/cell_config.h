@@ -48,6 +48,13 @@ struct GripperConfig {
   /// object": GripperState::object_detected.
   double jaw_stall_distance{0.001};  ///< m
   double finger_friction{1.0};       ///< Bullet multiplies: 1 lets the part's coefficient apply
+  /// The jaw's lead screw is self-locking: a load can neither push a finger away from its target
+  /// (open a closing jaw, close an opening one, move a finger at rest) nor pull it ahead of the
+  /// screw, up to this force; the motor still pushes with at most GripperCommand::force_n. This is
+  /// the drive's structural strength, not a grip force: the simulated arm presses fingers onto
+  /// parts with several hundred N (100 N let a wedged finger be flung at 2-3 m/s). 0 = a
+  /// backdrivable jaw held only by its motor.
+  double jaw_holding_force{1000.0};  ///< N
 };
 
 /// Bounds beyond which a step counts as unstable (the step throws naming the body).
@@ -74,8 +81,12 @@ struct CellConfig {
   /// exact flat contacts but much slower; off = Bullet's implicit cylinders and GJK hull contacts.
   /// (The robot's shapes always use polyhedral contacts: see README.md.)
   bool polyhedral_part_cylinders{false};
-  double sleep_linear_speed{0.005};   ///< m/s
-  double sleep_angular_speed{0.02};   ///< rad/s
+  /// (0.005 m/s and 0.02 rad/s kept a settled bin awake for ever: one part of the pile rocked on
+  /// another at up to 5 mm/s and 0.5 rad/s without moving (a contact-solver limit cycle of
+  /// 0.3 degrees), and an island sleeps only when all its parts do. Bullet's defaults are
+  /// 0.8 m/s and 1 rad/s.)
+  double sleep_linear_speed{0.01};    ///< m/s
+  double sleep_angular_speed{0.5};    ///< rad/s
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   /// Initial arm joint positions (rad); the default is examples/pick_motion's home pose
   /// (0, -90, 90, -90, -90, 0) deg.

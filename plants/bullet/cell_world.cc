@@ -43,7 +43,8 @@ constexpr int kSensors = kFingerV + 2;             // jaw force, object detected
 constexpr int kAttach = kSensors + 4;              // attached part index (-1), holding force (N), then 24
 constexpr int kAttachFrames = kAttach + 2;         // 3 x (pivot in pad link K, pivot in part P)
 constexpr int kCommand = kAttachFrames + 18;       // the held gripper command (8 fields)
-constexpr int kPartsBegin = kCommand + 8;
+constexpr int kJawLock = kCommand + 8;             // per finger, the self-locking drive's position
+constexpr int kPartsBegin = kJawLock + 2;
 constexpr int kPartStride = 20;  // position 3, rotation 9 (row-major), v 3, w 3, activation state and timer
 // Cap of each attachment point's impulse, x holding force x dt (see CheckBreak).
 constexpr double kAttachmentImpulseFactor = 10.0;
@@ -75,6 +76,33 @@ void PutVector(const btVector3& v, double* out) {
 }
 btVector3 GetVector(const double* in) { return btVector3(in[0], in[1], in[2]); }
 
+// A jaw finger's drive: a velocity motor whose impulse towards the target is capped at the
+// commanded force, but whose impulse against the finger overrunning the screw (moving towards the
+// target faster than commanded, e.g. flung by a contact) is capped at the screw's holding force.
+// (btMultiBodyJointMotor only has one symmetric cap.)
+class JawDriveMotor final : public btMultiBodyJointMotor {
+ public:
+  JawDriveMotor(btMultiBody* body, int link) : btMultiBodyJointMotor(body, link, 0.0, 0.0) {}
+  /// direction: sign of (target - q); 0 at the target (both caps = drive).
+  void SetCaps(double drive_impulse, double hold_impulse, int direction) {
+    setMaxAppliedImpulse(drive_impulse);  // what the jaw sensors compare against
+    lower_ = direction > 0 ? -hold_impulse : -drive_impulse;
+    upper_ = direction < 0 ? hold_impulse : drive_impulse;
+  }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const int first = rows.size();
+    btMultiBodyJointMotor::createConstraintRows(rows, data, info);
+    for (int r = first; r < rows.size(); ++r) {
+      rows[r].m_lowerLimit = lower_;
+      rows[r].m_upperLimit = upper_;
+    }
+  }
+
+ private:
+  double lower_ = 0.0, upper_ = 0.0;
+};
+
 }  // namespace
 
 struct CellWorld::Impl {
@@ -92,6 +120,11 @@ struct CellWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // motors and limits
   std::vector<btMultiBodyJointMotor*> motors;                       // per Bullet link
+  // Self-locking jaw drive: per finger, a limit constraint that keeps the finger between its drive
+  // position and its target (see UpdateJawLock).
+  btMultiBodyJointLimitConstraint* jaw_locks[2] = {nullptr, nullptr};
+  JawDriveMotor* jaw_drives[2] = {nullptr, nullptr};  // = motors[finger_links[k]]
+  double jaw_lock_q[2] = {0.0, 0.0};  // where each finger's drive holds it (m)
   int arm_links[kArmJointCount];
   int finger_links[2];
   int pad_link = -1;  // Bullet link that carries tcp_s
@@ -154,6 +187,16 @@ struct CellWorld::Impl {
   void CheckBreak();
   void CheckStability() const;
   void UpdateJawSensors();
+  void UpdateJawLock();       // ratchets the drive positions, then ApplyJawLock
+  void ApplyJawLock();        // the limits from the drive positions and the target
+  void ResetJawLock();        // the drives hold the fingers where they are (after a teleport)
+  double JawTarget() const { return std::clamp(gripper_command.distance_mm * 1e-3 / 2.0, 0.0, finger_stroke); }
+  // A finger's speed: half the jaw speed, capped by the URDF finger velocity (m/s).
+  double FingerSpeed(int link) const {
+    const double speed = gripper_command.speed_mm_s * 1e-3 / 2.0;
+    const double limit = arm.joints[link].velocity_limit;
+    return std::isfinite(limit) ? std::min(speed, limit) : speed;
+  }
   double HoldingForce() const {
     if (!gripper_command.activate_module) return 0.0;
     const double r = plants::PadDiameter(gripper_command.pad) / 2.0;
@@ -168,6 +211,8 @@ void CellWorld::Impl::Build() {
   info.m_numIterations = config.solver_iterations;
   // Deterministic order of constraint rows (no randomisation).
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+  // Static and sleeping bodies keep their AABBs: a settled bin then costs (almost) nothing.
+  world->setForceUpdateAllAabbs(false);
 
   // Arm and gripper.
   world->addMultiBody(arm.body.get());
@@ -223,18 +268,38 @@ void CellWorld::Impl::Build() {
   motors.assign(arm.joints.size(), nullptr);
   for (int i = 0; i < static_cast<int>(arm.joints.size()); ++i) {
     const MultiBodyJoint& j = arm.joints[i];
-    auto motor = std::make_unique<btMultiBodyJointMotor>(arm.body.get(), i, 0.0, 0.0);
+    const bool finger = j.name == left || j.name == right;
+    std::unique_ptr<btMultiBodyJointMotor> motor;
+    if (finger) {
+      auto drive = std::make_unique<JawDriveMotor>(arm.body.get(), i);
+      jaw_drives[i == finger_links[0] ? 0 : 1] = drive.get();
+      motor = std::move(drive);
+    } else {
+      motor = std::make_unique<btMultiBodyJointMotor>(arm.body.get(), i, 0.0, 0.0);
+    }
     motors[i] = motor.get();
     world->addMultiBodyConstraint(motor.get());
     constraints.push_back(std::move(motor));
-    if (std::isfinite(j.lower) && std::isfinite(j.upper)) {
+    // A self-locking jaw's limits (UpdateJawLock) lie within the stroke: they are its end stops.
+    const bool locked_finger = finger && config.gripper.jaw_holding_force > 0.0;
+    if (std::isfinite(j.lower) && std::isfinite(j.upper) && !locked_finger) {
       auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(arm.body.get(), i, j.lower, j.upper);
       world->addMultiBodyConstraint(limit.get());
       constraints.push_back(std::move(limit));
     }
   }
+  if (!(config.gripper.jaw_holding_force >= 0.0) || !std::isfinite(config.gripper.jaw_holding_force)) {
+    throw std::invalid_argument("CellConfig: gripper.jaw_holding_force " + Fmt(config.gripper.jaw_holding_force) +
+                                " N must be finite and >= 0");
+  }
   for (int k = 0; k < 2; ++k) {
     if (auto* col = mb().getLink(finger_links[k]).m_collider) col->setFriction(config.gripper.finger_friction);
+    const int i = finger_links[k];
+    auto lock = std::make_unique<btMultiBodyJointLimitConstraint>(arm.body.get(), i, 0.0, finger_stroke);
+    jaw_locks[k] = lock.get();
+    lock->setMaxAppliedImpulse(config.gripper.jaw_holding_force * config.time_step);
+    world->addMultiBodyConstraint(lock.get());
+    constraints.push_back(std::move(lock));
   }
   BuildStatic();
 }
@@ -249,6 +314,10 @@ void CellWorld::Impl::BuildStatic() {
     ci.m_friction = friction;
     auto body = std::make_unique<btRigidBody>(ci);
     body->setUserIndex(static_cast<int>(BodyKind::kStatic));
+    // Bullet leaves static bodies "active" (it only updates the activation of moving ones), which
+    // made it test every sleeping part against the bin and table each step. Asleep, a static body
+    // is still tested against every awake body.
+    body->setActivationState(ISLAND_SLEEPING);
     world->addRigidBody(body.get());
     static_shapes.push_back(std::move(shape));
     static_bodies.push_back(std::move(body));
@@ -314,7 +383,11 @@ void CellWorld::Impl::AddPartBody(Part* part) {
   // thresholds (0.8 m/s, 1 rad/s) would put slowly sliding parts to sleep: use small ones. The
   // activation state and timer are part of the state vector, so sleeping stays deterministic.
   part->body->setSleepingThresholds(config.sleep_linear_speed, config.sleep_angular_speed);
-  if (!config.allow_sleeping) part->body->setActivationState(DISABLE_DEACTIVATION);
+  if (!config.allow_sleeping) {
+    part->body->setActivationState(DISABLE_DEACTIVATION);
+  } else if (part->instance.asleep) {
+    part->body->setActivationState(ISLAND_SLEEPING);
+  }
   world->addRigidBody(part->body.get());
 }
 
@@ -338,16 +411,17 @@ void CellWorld::Impl::ControlUpdate() {
   }
   // Jaw: each finger moves to half the commanded opening at half the jaw speed, pushing with at
   // most the commanded force (a force-limited electric jaw: a part is held only by friction).
-  const double target = std::clamp(gripper_command.distance_mm * 1e-3 / 2.0, 0.0, finger_stroke);
+  const double target = JawTarget();
   for (int k = 0; k < 2; ++k) {
     const int i = finger_links[k];
-    const MultiBodyJoint& j = arm.joints[i];
-    double speed = gripper_command.speed_mm_s * 1e-3 / 2.0;
-    if (std::isfinite(j.velocity_limit)) speed = std::min(speed, j.velocity_limit);
-    const double v = std::clamp(config.gripper.jaw_position_gain * (target - mb().getJointPos(i)), -speed, speed);
+    const double speed = FingerSpeed(i);
+    const double error = target - mb().getJointPos(i);
+    const double v = std::clamp(config.gripper.jaw_position_gain * error, -speed, speed);
     motors[i]->setVelocityTarget(v);
-    motors[i]->setMaxAppliedImpulse(gripper_command.force_n * dt);
+    const int direction = error > 1e-6 ? 1 : (error < -1e-6 ? -1 : 0);
+    jaw_drives[k]->SetCaps(gripper_command.force_n * dt, config.gripper.jaw_holding_force * dt, direction);
   }
+  UpdateJawLock();
   // Vacuum.
   if (!gripper_command.activate_module) {
     if (attached >= 0) Detach();
@@ -359,6 +433,44 @@ void CellWorld::Impl::ControlUpdate() {
   }
   sealed = attached >= 0;
   vacuum_level = sealed ? gripper_command.module_strength / 255.0 : 0.0;
+}
+
+// An electric parallel jaw's lead screw is self-locking: the motor moves the fingers (with at most
+// the commanded force), but a load on a finger can neither drive it back nor pull it ahead of the
+// screw, up to the screw's holding force. The drive position s of each finger ratchets towards the
+// target as the finger advances (never back), and a unilateral limit capped at jaw_holding_force
+// keeps the finger between s and where the screw can take it this control period (the jaw speed,
+// x 1.5 so the limit never brakes the motor). (Backdrivable 50 g fingers held only by a 10 N
+// motor were squeezed sideways by the arm pressing a finger tip onto a part and blew up, and a
+// closing finger wedged on a part's edge was shot inwards at 3 m/s: issue #3.)
+void CellWorld::Impl::UpdateJawLock() {
+  const double target = JawTarget();
+  for (int k = 0; k < 2; ++k) {
+    const double q = std::clamp(mb().getJointPos(finger_links[k]), 0.0, finger_stroke);
+    double& s = jaw_lock_q[k];
+    if (target < s) {
+      s = std::max(target, std::min(s, q));  // closing: follows the finger inwards only
+    } else if (target > s) {
+      s = std::min(target, std::max(s, q));  // opening: outwards only
+    }
+  }
+  ApplyJawLock();
+}
+
+void CellWorld::Impl::ApplyJawLock() {
+  const double target = JawTarget();
+  for (int k = 0; k < 2; ++k) {
+    const double s = jaw_lock_q[k];
+    const double reach = 1.5 * FingerSpeed(finger_links[k]) * config.servo.control_period;
+    const double ahead = target < s ? std::max(target, s - reach) : std::min(target, s + reach);
+    jaw_locks[k]->setLowerBound(std::min(s, ahead));
+    jaw_locks[k]->setUpperBound(std::max(s, ahead));
+  }
+}
+
+void CellWorld::Impl::ResetJawLock() {
+  for (int k = 0; k < 2; ++k) jaw_lock_q[k] = std::clamp(mb().getJointPos(finger_links[k]), 0.0, finger_stroke);
+  ApplyJawLock();
 }
 
 void CellWorld::Impl::TryAttach() {
@@ -460,7 +572,7 @@ void CellWorld::Impl::CheckBreak() {
 }
 
 void CellWorld::Impl::UpdateJawSensors() {
-  const double target = std::clamp(gripper_command.distance_mm * 1e-3 / 2.0, 0.0, finger_stroke);
+  const double target = JawTarget();
   double force = 0.0;
   bool stalled = true;
   for (int k = 0; k < 2; ++k) {
@@ -578,6 +690,11 @@ Eigen::Vector3d CellWorld::CalcPartAngularVelocity(int index) const {
   return ToEigen(impl_->parts[index].body->getAngularVelocity());
 }
 
+bool CellWorld::IsPartAsleep(int index) const {
+  part(index);
+  return impl_->parts[index].body->getActivationState() == ISLAND_SLEEPING;
+}
+
 void CellWorld::SetPartPose(int index, const Eigen::Isometry3d& X_WP) {
   part(index);
   btRigidBody& body = *impl_->parts[index].body;
@@ -589,6 +706,7 @@ void CellWorld::SetPartPose(int index, const Eigen::Isometry3d& X_WP) {
   body.setInterpolationAngularVelocity(btVector3(0, 0, 0));
   body.updateInertiaTensor();
   body.activate(true);
+  impl_->world->updateSingleAabb(&body);
 }
 
 plants::PartPoses CellWorld::CalcPartPoses() const {
@@ -643,6 +761,7 @@ void CellWorld::SetJawWidth(double width) {
     impl_->mb().setJointVel(impl_->finger_links[k], 0.0);
   }
   impl_->UpdateColliders();
+  impl_->ResetJawLock();
 }
 
 Eigen::Isometry3d CellWorld::CalcFramePose(const std::string& frame) const { return impl_->arm.CalcLinkPose(frame); }
@@ -755,6 +874,8 @@ void CellWorld::GetState(Eigen::VectorXd* state) const {
   c[5] = g.activate_module;
   c[6] = g.module_strength;
   c[7] = static_cast<int>(g.pad);
+  x[kJawLock + 0] = m.jaw_lock_q[0];
+  x[kJawLock + 1] = m.jaw_lock_q[1];
   for (int i = 0; i < num_parts(); ++i) {
     double* p = x + kPartsBegin + kPartStride * i;
     const btRigidBody& body = *m.parts[i].body;
@@ -802,6 +923,8 @@ void CellWorld::SetState(const Eigen::VectorXd& state) {
   g.pad = static_cast<plants::PadSize>(static_cast<int>(c[7]));
   g.Validate();
   m.gripper_command = g;
+  for (int k = 0; k < 2; ++k) m.jaw_lock_q[k] = x[kJawLock + k];  // exact: the state round-trips
+  m.ApplyJawLock();
   m.jaw_force = x[kSensors + 0];
   m.object_detected = x[kSensors + 1] != 0.0;
   m.sealed = x[kSensors + 2] != 0.0;
@@ -818,6 +941,8 @@ void CellWorld::SetState(const Eigen::VectorXd& state) {
     body.updateInertiaTensor();
     body.forceActivationState(static_cast<int>(p[18]));
     body.setDeactivationTime(p[19]);
+    // A sleeping body's AABB is not recomputed while stepping (setForceUpdateAllAabbs(false)).
+    m.world->updateSingleAabb(&body);
   }
   m.Detach();
   const int attached = static_cast<int>(x[kAttach + 0]);

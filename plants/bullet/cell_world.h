@@ -21,6 +21,9 @@ struct PartInstance {
   std::int32_t id{0};
   std::shared_ptr<const parts::PartType> type;
   Eigen::Isometry3d X_WP{Eigen::Isometry3d::Identity()};  ///< initial pose of the part frame P in W
+  /// Starts asleep (Bullet deactivation: not simulated until something awake touches its
+  /// cluster), as it was at the end of the scene's settling. Ignored when sleeping is disabled.
+  bool asleep{false};
 };
 
 /// The simulated cell in Bullet (double precision): the robot from its URDF as a fixed-base
@@ -59,6 +62,8 @@ class CellWorld {
   Eigen::Isometry3d CalcPartPose(int index) const;
   Eigen::Vector3d CalcPartVelocity(int index) const;  ///< linear velocity of the COM (m/s)
   Eigen::Vector3d CalcPartAngularVelocity(int index) const;
+  /// Whether the part sleeps now (at rest for 2 s below CellConfig's sleep speeds, untouched).
+  bool IsPartAsleep(int index) const;
   /// Moves part `index` to X_WP at rest (e.g. to place it; nothing checks for overlaps).
   void SetPartPose(int index, const Eigen::Isometry3d& X_WP);
   plants::PartPoses CalcPartPoses() const;
@@ -110,7 +115,8 @@ class CellWorld {
   double vacuum_holding_force() const;
 
   // -------------------------------------------------------------------- state
-  /// time, arm q and v, finger q and v, gripper sensor readings and attachment, then per part
+  /// time, arm q and v, finger q and v, gripper sensor readings and attachment, the held gripper
+  /// command, the jaw drives' (self-locking) positions, then per part
   /// position, rotation matrix, linear and angular velocity.
   int state_size() const;
   Eigen::VectorXd GetState() const;

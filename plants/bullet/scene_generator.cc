@@ -42,11 +42,23 @@ void Settle(CellWorld* world, int first, const BinSceneOptions& o, double max_ti
   }
 }
 
+// Steps until every part sleeps, or `max_time` passes.
+void WaitForSleep(CellWorld* world, double max_time) {
+  const int periods = static_cast<int>(std::ceil(max_time / world->config().servo.control_period));
+  for (int k = 0; k < periods; ++k) {
+    bool all = true;
+    for (int i = 0; i < world->num_parts() && all; ++i) all = world->IsPartAsleep(i);
+    if (all) return;
+    world->StepControlPeriod();
+  }
+}
+
 Scene Collect(const CellWorld& world) {
   Scene scene;
   for (int i = 0; i < world.num_parts(); ++i) {
     PartInstance p = world.part(i);
     p.X_WP = world.CalcPartPose(i);
+    p.asleep = world.IsPartAsleep(i);
     scene.parts.push_back(std::move(p));
   }
   return scene;
@@ -95,7 +107,12 @@ Scene GenerateBinScene(const parts::PartCatalogue& catalogue, const BinSceneOpti
     Settle(&world, index, options, options.max_drop_time);
   }
   Settle(&world, 0, options, options.final_settle_time);
-  return Collect(world);
+  if (!config.allow_sleeping || options.num_parts == 0 || !(options.sleep_time > 0.0)) return Collect(world);
+  // The parts now rest; from rest (as a plant starts from the scene) a pile falls asleep in
+  // about 2 s, while in the dropping world the last bumps keep it awake for seconds more.
+  CellWorld rest(config, Collect(world).parts);
+  WaitForSleep(&rest, options.sleep_time);
+  return Collect(rest);
 }
 
 Scene GenerateTableScene(const parts::PartType& type, const Eigen::Vector2d& xy, std::uint64_t seed, bool random_orientation,

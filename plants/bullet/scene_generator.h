@@ -27,6 +27,11 @@ struct BinSceneOptions {
   int rest_steps{30};
   double max_drop_time{1.5};         ///< s per part, then the next one drops regardless
   double final_settle_time{0.5};     ///< s after the last part (ends early once all rest)
+  /// Then, restarted from rest, up to this long until every part sleeps (CellConfig's sleep
+  /// speeds for 2 s, usually after ~2.5 s): the scene's parts start asleep (PartInstance::asleep),
+  /// so a settled bin costs little to step until the arm reaches in. 0: no wait (parts asleep
+  /// by the end of the settling still start asleep).
+  double sleep_time{4.0};            ///< s
   double drop_clearance{0.02};       ///< m above the bin rim / the pile's top
 };
 

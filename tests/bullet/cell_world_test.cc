@@ -144,3 +144,34 @@ TEST(CellWorldTest, RejectsBadParts) {
 
 }  // namespace
 }  // namespace tracepick::bullet
+
+namespace tracepick::bullet {
+namespace {
+
+// A sleeping part placed by SetState still collides where the state puts it (Bullet does not
+// recompute the bounding boxes of sleeping bodies while stepping).
+TEST(CellWorldTest, ASleepingPartSetByStateIsWhereTheStateSaysForCollisions) {
+  const auto box = MakeBoxPart({0.06, 0.06, 0.04}, 0.3);
+  auto at = [](double x, double y, double z) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(x, y, z);
+    return X;
+  };
+  // The asleep box at (0.3, 0.6) on the table, a second box 5 cm above it.
+  PartInstance resting{1, box, at(0.3, 0.6, 0.02)};
+  resting.asleep = true;
+  CellWorld a({}, {resting, PartInstance{2, box, at(0.3, 0.6, 0.09)}});
+  ASSERT_TRUE(a.IsPartAsleep(0));
+  // The same parts elsewhere, then the state of `a`.
+  resting.X_WP = at(0.3, 0.4, 0.02);
+  CellWorld b({}, {resting, PartInstance{2, box, at(0.3, 0.4, 0.09)}});
+  b.SetState(a.GetState());
+  ASSERT_TRUE(b.IsPartAsleep(0));
+  for (int i = 0; i < 400; ++i) b.StepControlPeriod();
+  // The falling box landed on the sleeping one (z 0.06), not on the table (z 0.02).
+  EXPECT_NEAR(b.CalcPartPose(1).translation().z(), 0.06, 0.003);
+  EXPECT_NEAR(b.CalcPartPose(0).translation().y(), 0.6, 0.003);
+}
+
+}  // namespace
+}  // namespace tracepick::bullet

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_motion.h"
 #include "test_parts.h"
 #include "tracepick/systems/framework/testing/expect_throws.h"
 
@@ -15,6 +16,7 @@ bool BitIdentical(const Scene& a, const Scene& b) {
   if (a.parts.size() != b.parts.size()) return false;
   for (size_t i = 0; i < a.parts.size(); ++i) {
     if (a.parts[i].id != b.parts[i].id || a.parts[i].type->name != b.parts[i].type->name) return false;
+    if (a.parts[i].asleep != b.parts[i].asleep) return false;
     if (std::memcmp(a.parts[i].X_WP.matrix().data(), b.parts[i].X_WP.matrix().data(), sizeof(double) * 16) != 0) return false;
   }
   return true;
@@ -43,6 +45,38 @@ TEST(SceneGeneratorTest, DropsCataloguePartsIntoTheBinDeterministicallyOnAnyThre
   }
   options.seed = 43;
   EXPECT_FALSE(BitIdentical(a, GenerateBinScene(catalogue, options)));
+}
+
+// A settled bin sleeps (Bullet deactivation), so stepping it costs little, and wakes when the arm
+// reaches into it.
+TEST(SceneGeneratorTest, ASettledBinStartsAsleepAndTheArmReachingInWakesIt) {
+  const parts::PartCatalogue catalogue = parts::PartCatalogue::LoadDefault();
+  BinSceneOptions options;
+  options.num_parts = 6;
+  options.seed = 3;
+  const Scene scene = GenerateBinScene(catalogue, options);
+  for (const PartInstance& p : scene.parts) EXPECT_TRUE(p.asleep) << "part " << p.id << " (" << p.type->name << ")";
+
+  CellWorld world({}, scene.parts);
+  testing::Wait(&world, 0.2);
+  for (int i = 0; i < world.num_parts(); ++i) {
+    EXPECT_TRUE(world.IsPartAsleep(i)) << i;
+    // Asleep = not simulated: exactly where the scene left it.
+    EXPECT_TRUE(world.CalcPartPose(i).isApprox(scene.parts[i].X_WP, 1e-15)) << i;
+  }
+  // The tool down to 5 cm above the first part: the arm's links reach the pile's cluster.
+  const Eigen::Vector3d p0 = scene.parts[0].X_WP.translation();
+  const auto q = testing::SolveIk(world, "tcp", testing::ToolDown(p0 + Eigen::Vector3d(0, 0, 0.05)));
+  testing::MoveTo(&world, q, 1.5, 0.05);
+  int awake = 0;
+  for (int i = 0; i < world.num_parts(); ++i) awake += !world.IsPartAsleep(i);
+  EXPECT_GE(awake, 1);
+
+  // Without sleeping, nothing starts asleep.
+  CellConfig no_sleep;
+  no_sleep.allow_sleeping = false;
+  CellWorld awake_world(no_sleep, scene.parts);
+  for (int i = 0; i < awake_world.num_parts(); ++i) EXPECT_FALSE(awake_world.IsPartAsleep(i)) << i;
 }
 
 TEST(SceneGeneratorTest, APartThatDoesNotFitInTheBinIsAClearError) {

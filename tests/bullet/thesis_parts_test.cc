@@ -139,10 +139,11 @@ TEST(ThesisPartsTest, TheVacuumFailsOnTheGearwheelTeeth) {
 }
 
 TEST(ThesisPartsTest, APadFarFromTheCentreOfMassPeelsOff) {
-  // 2.25 kg at 40 mm: a moment of 0.88 N m, more than the 30 mm pad holds (56.5 N x 15 mm).
+  // The PA6 gear (0.33 kg, 3.2 N) at 40 mm: a moment of 0.13 N m, more than the 10 mm pad holds
+  // (6.3 N x 5 mm = 0.03 N m), though the pad holds its weight (6.3 N > 3.2 N) straight on.
   auto world = OnTable("gearwheel", Eigen::Matrix3d::Identity());
   plants::GripperState seen;
-  const double rise = VacuumLift(world.get(), {0.040, 0.0}, PadSize::kLarge, &seen);
+  const double rise = VacuumLift(world.get(), {0.040, 0.0}, PadSize::kMedium, &seen);
   EXPECT_TRUE(seen.sealed);  // it sealed on the flat face
   EXPECT_LT(rise, 0.01);     // and peeled off when the load came on
   EXPECT_FALSE(world->gripper_state().part_attached);

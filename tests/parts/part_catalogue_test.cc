@@ -28,7 +28,7 @@ TEST(PartCatalogueTest, DefaultCatalogueHoldsTheFiveThesisParts) {
     const char* name;
     double lo, hi;
   };
-  for (const Range& r : {Range{"housing", 0.06, 0.15}, Range{"gearwheel", 1.8, 2.6},
+  for (const Range& r : {Range{"housing", 0.06, 0.15}, Range{"gearwheel", 0.28, 0.38},  // PA6
                          Range{"support_gearwheel", 0.03, 0.07}, Range{"baseplate", 0.3, 0.4},
                          Range{"motor", 0.199, 0.201}}) {
     SCOPED_TRACE(r.name);

@@ -35,7 +35,8 @@ TEST(SuctionLabelsTest, EveryLabelSealsHoldsAndAvoidsTheTeeth) {
   const parts::PartType& gear = Catalogue().Get("gearwheel");
   const PartSuctionLabels& labels = GearwheelLabels();
   ASSERT_GT(labels.CountFor(PadSize::kLarge), 3);
-  // 2.25 kg weighs 22 N, more than the 10 mm pad holds (6.3 N) at any point.
+  // The 10 mm pad holds its 3.2 N straight on (6.3 N) but not the peel moment anywhere off the
+  // bore (3.2 N x >= 20 mm against 6.3 N x 5 mm); the 6 mm pad holds less than its weight.
   EXPECT_EQ(labels.CountFor(PadSize::kMedium), 0);
   EXPECT_EQ(labels.CountFor(PadSize::kSmall), 0);
   double previous = -1.0;

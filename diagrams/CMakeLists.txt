@@ -7,6 +7,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(tracepick_diagrams
   pick_diagram.cc
   pick_metrics.cc
+  pick_setup.cc
   pick_simulation.cc
   pick_simulation_config.cc)
 add_library(tracepick::diagrams ALIAS tracepick_diagrams)

@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
 #include "tracepick/common/random_generator.h"
-#include "tracepick/common/frames.h"
+#include "tracepick/diagrams/pick_setup.h"
 #include "tracepick/perception/fcn/fcn_predictor.h"
 #include "tracepick/perception/fcn/fcn_predictor_block.h"
 #include "tracepick/perception/proposers/analytic_grasp_proposer.h"
@@ -15,31 +14,12 @@
 #include "tracepick/plants/bullet/bullet_plant.h"
 #include "tracepick/plants/bullet/suction_seal.h"
 #include "tracepick/systems/analysis/simulator.h"
-#include "tracepick/systems/motion/collision/collision_checker.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 #include "tracepick/systems/motion/kinematics/robot_model.h"
 #include "tracepick/systems/tracepen/simulated_operator.h"
 
 namespace tracepick::diagrams {
 namespace {
-
-std::string ResolveModel(const std::string& path) {
-  if (path.empty()) return "";
-  if (std::filesystem::path(path).is_absolute() || std::filesystem::exists(path)) return path;
-  return motion::FindModelFile(path);
-}
-
-// The cell's static obstacles for the motion planner: the table and the bin of `cell`.
-motion::CollisionChecker MakeCellChecker(const motion::RobotModel& model, const bullet::CellConfig& cell) {
-  motion::CollisionChecker checker(model);
-  const Eigen::Vector3d& t = cell.table.size;
-  checker.AddEnvironmentObject(
-      "table", motion::Geometry::Box(t.x(), t.y(), t.z()),
-      Eigen::Isometry3d(Eigen::Translation3d(cell.table.centre_xy.x(), cell.table.centre_xy.y(), -t.z() / 2)));
-  checker.AllowCollision("base_link", "table");
-  checker.AddBin("bin", cell.bin.X_RB, cell.bin.inner_size, cell.bin.wall_thickness);
-  return checker;
-}
 
 std::string Csv(const Eigen::Vector3d& p) {
   char buffer[96];
@@ -102,41 +82,16 @@ PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue
   meshes_ = tracepen::MeshesFromCatalogue(catalogue_);
 
   const motion::RobotModel model = motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf"));
-  pick::PickMotionPlannerOptions motion_options;
-  motion_options.limits = motion::JointLimits::Named(config_.joint_limits);
-  auto motion = std::make_shared<const pick::PickMotionPlanner>(model, MakeCellChecker(model, cell_), motion_options);
-
-  // Ready: the camera view_height above the bin's rim centre. Start (the end of the previous
-  // cycle): the suction TCP at the place point.
-  const Eigen::Vector3d rim = cell_.bin.X_RB * Eigen::Vector3d(0.0, 0.0, cell_.bin.inner_size.z());
-  const pick::FrameIk ready = motion->Solve(
-      "tcp_c", LookingDown(rim + Eigen::Vector3d(0.0, 0.0, config_.sequencer.view_height)), cell_.initial_q, true);
-  if (!ready.ok) throw std::runtime_error("the ready pose above the bin is unreachable: " + ready.reason);
-  const pick::FrameIk place = motion->Solve("tcp_s", LookingDown(config_.sequencer.place_point_R), ready.q, true);
-  if (!place.ok) throw std::runtime_error("the place point is unreachable: " + place.reason);
-  cell_.initial_q = place.q;
-
-  setup_.motion = motion;
-  setup_.planner = config_.planner;
-  setup_.planner.pad_pressure_difference = cell_.gripper.max_pressure_difference;
-  setup_.sequencer = config_.sequencer;
-  setup_.sequencer.period = cell_.servo.control_period;
-  setup_.sequencer.ready_q = ready.q;
-  // Lift a held part over the rim with room for the largest catalogue part below the pad.
-  double largest = 0.0;
-  for (const std::string& name : catalogue_.names()) {
-    largest = std::max(largest, catalogue_.Get(name).visual_mesh.Bounds().sizes().maxCoeff());
-  }
-  setup_.sequencer.min_lift_z = std::max(setup_.sequencer.min_lift_z, rim.z() + largest + 0.02);
+  // Each trial starts where the previous cycle ended: the suction TCP at the place point.
+  motion::Vector6d place_q;
+  setup_ = MakePickDiagramSetup(config_, model, cell_, catalogue_, config_.joint_limits, cell_.initial_q,
+                                cell_.servo.control_period, &place_q);
+  cell_.initial_q = place_q;
   setup_.X_RP = config_.pen_operator.X_RP;
-  setup_.q_initial = place.q;
+  setup_.q_initial = place_q;
   setup_.camera_faults = config_.faults.camera;
   setup_.pen_dropout_probability = config_.faults.pen_dropout_probability;
-
-  if (config_.policy == ProposerPolicy::kFcn) {
-    predictor_ = std::make_shared<const perception::FcnPredictor>(perception::FcnPredictor::FromFiles(
-        ResolveModel(config_.suction_model), ResolveModel(config_.grasp_model)));
-  }
+  predictor_ = MakeFcnPredictor(config_, setup_);
   pool_ = std::make_unique<ScenePool>(config_.scene_pool);
 }
 

@@ -46,6 +46,9 @@ void PickSimulationConfig::Validate() const {
   if (parts_per_bin < 1) throw std::invalid_argument("scene.parts_per_bin must be >= 1, got " + std::to_string(parts_per_bin));
   if (scene_pool < 1) throw std::invalid_argument("scene.pool must be >= 1, got " + std::to_string(scene_pool));
   motion::JointLimits::Named(joint_limits);  // throws for an unknown set
+  if (!(obstacle_padding >= 0.0 && obstacle_padding <= 0.05)) {
+    throw std::invalid_argument("motion.obstacle_padding must be in [0, 0.05] m, got " + std::to_string(obstacle_padding));
+  }
   planner.Validate();
   pick::PickSequencerConfig sequencer_check = sequencer;
   sequencer_check.Validate();
@@ -125,8 +128,10 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(poses, "place_tolerance", "poses", &c.place_tolerance);
 
   const YAML::Node motion = root["motion"];
-  r.Keys(motion, "motion", {"joint_limits", "approach_speed", "lift_speed", "transfer_speed", "move_speed"});
+  r.Keys(motion, "motion",
+         {"joint_limits", "obstacle_padding", "approach_speed", "lift_speed", "transfer_speed", "move_speed"});
   r.Get(motion, "joint_limits", "motion", &c.joint_limits);
+  r.Get(motion, "obstacle_padding", "motion", &c.obstacle_padding);
   r.Get(motion, "approach_speed", "motion", &c.sequencer.approach_speed);
   r.Get(motion, "lift_speed", "motion", &c.sequencer.lift_speed);
   r.Get(motion, "transfer_speed", "motion", &c.sequencer.transfer_speed);
@@ -153,8 +158,10 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
       c.pen_operator.policy = tracepen::TargetPolicy::kTopmost;
     } else if (text_value == "random") {
       c.pen_operator.policy = tracepen::TargetPolicy::kRandom;
+    } else if (text_value == "free") {
+      c.pen_operator.policy = tracepen::TargetPolicy::kRandomFree;
     } else {
-      r.Fail("operator.target", "unknown target '" + text_value + "' (choose topmost or random)");
+      r.Fail("operator.target", "unknown target '" + text_value + "' (choose free, topmost or random)");
     }
   }
   r.Get(op, "placement_sigma_m", "operator", &c.pen_operator.placement_sigma_m);

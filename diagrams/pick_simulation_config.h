@@ -45,9 +45,20 @@ struct PickSimulationConfig {
   int scene_pool{8};
   bool depth_noise{true};  ///< RealSense depth noise on the captures
   std::string joint_limits{"ur10_default"};  ///< a motion::JointLimits::Named set
+  /// The planner keeps the robot this far (m) from the bin's walls and rim: its collision model
+  /// is exact, the physics engine's contacts start a little before touching (collision margins),
+  /// and a real controller's path deviates by millimetres. The floor is not padded (the pad
+  /// meets parts lying on it).
+  double obstacle_padding{0.01};
   pick::GraspPlannerConfig planner;
   pick::PickSequencerConfig sequencer;  ///< ready_q is computed (camera above the bin)
-  tracepen::OperatorConfig pen_operator;
+  /// The simulated operator. Its target defaults to kRandomFree ("free": any part a person
+  /// can touch, so the trials cover every part a bin offers), not OperatorConfig's kTopmost.
+  tracepen::OperatorConfig pen_operator{[] {
+    tracepen::OperatorConfig c;
+    c.policy = tracepen::TargetPolicy::kRandomFree;
+    return c;
+  }()};
   FaultConfig faults;
   double trial_timeout{60.0};     ///< s of simulated time per trial
   double place_tolerance{0.15};   ///< m: a part this close (in x, y) to the place point was placed

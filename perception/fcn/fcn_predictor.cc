@@ -1,5 +1,6 @@
 #include "tracepick/perception/fcn/fcn_predictor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -34,6 +35,10 @@ void FcnPredictorConfig::Validate() const {
   check_sigma(quality_sigma_px, "quality_sigma_px");
   check_sigma(angle_sigma_px, "angle_sigma_px");
   check_sigma(width_sigma_px, "width_sigma_px");
+  if (!std::isfinite(max_peak_distance_px) || max_peak_distance_px < 0.0) {
+    throw std::invalid_argument("FcnPredictorConfig.max_peak_distance_px: " + std::to_string(max_peak_distance_px) +
+                                " is not finite and >= 0");
+  }
   if (peak_min_distance_px < 1) {
     throw std::invalid_argument("FcnPredictorConfig.peak_min_distance_px: " + std::to_string(peak_min_distance_px) +
                                 " < 1");
@@ -133,6 +138,23 @@ FcnPrediction FcnPredictor::PostProcess(const std::vector<FloatImage>* suction_o
   if (!suction_outputs && !grasp_outputs) return prediction;
   const FcnPredictorConfig& c = config_;
   auto full = [&window](const MapPeak& peak) { return window.ToFull(Eigen::Vector2d(peak.u, peak.v)); };
+  // The peaks of a quality map, within max_peak_distance_px of the crop centre when set: the map
+  // is lowered to its minimum outside that disc, so the best pixel inside is a peak.
+  auto peaks = [&c](const FloatImage& q) {
+    if (c.max_peak_distance_px <= 0.0) return FindLocalMaxima(q, c.peak_min_distance_px, -INFINITY, c.top_k);
+    FloatImage masked = q;
+    const float low = q.minCoeff();
+    const double cu = 0.5 * (q.cols() - 1), cv = 0.5 * (q.rows() - 1), r2 = c.max_peak_distance_px * c.max_peak_distance_px;
+    for (Eigen::Index v = 0; v < q.rows(); ++v) {
+      for (Eigen::Index u = 0; u < q.cols(); ++u) {
+        if ((u - cu) * (u - cu) + (v - cv) * (v - cv) > r2) masked(v, u) = low;
+      }
+    }
+    std::vector<MapPeak> found = FindLocalMaxima(masked, c.peak_min_distance_px, -INFINITY, c.top_k);
+    const auto outside = [&](const MapPeak& p) { return (p.u - cu) * (p.u - cu) + (p.v - cv) * (p.v - cv) > r2; };
+    found.erase(std::remove_if(found.begin(), found.end(), outside), found.end());
+    return found;
+  };
   auto check_finite = [](const FloatImage& map, const char* what) {
     if (!map.allFinite()) throw std::runtime_error(std::string("FcnPredictor: the ") + what + " output is not finite");
   };
@@ -141,7 +163,7 @@ FcnPrediction FcnPredictor::PostProcess(const std::vector<FloatImage>* suction_o
     check_finite(suction_outputs->front(), "suction quality");
     prediction.maps.suction_quality = GaussianSmooth(suction_outputs->front(), c.quality_sigma_px);
     const FloatImage& q = prediction.maps.suction_quality;
-    for (const MapPeak& peak : FindLocalMaxima(q, c.peak_min_distance_px, -INFINITY, c.top_k)) {
+    for (const MapPeak& peak : peaks(q)) {
       if (!prediction.top_k.suction.empty() && peak.value < c.peak_threshold) break;
       const Eigen::Vector2d uv = full(peak);
       prediction.top_k.suction.push_back({true, uv.x(), uv.y(), peak.value});
@@ -169,7 +191,7 @@ FcnPrediction FcnPredictor::PostProcess(const std::vector<FloatImage>* suction_o
           (GaussianSmooth(g[3], c.width_sigma_px).array() * static_cast<float>(c.grasp_max_width_px)).matrix();
     }
     const FloatImage& q = prediction.maps.grasp_quality;
-    for (const MapPeak& peak : FindLocalMaxima(q, c.peak_min_distance_px, -INFINITY, c.top_k)) {
+    for (const MapPeak& peak : peaks(q)) {
       if (!prediction.top_k.grasp.empty() && peak.value < c.peak_threshold) break;
       const Eigen::Vector2d uv = full(peak);
       // The angle in double from the smoothed sin/cos (the float map can round below -pi/2).

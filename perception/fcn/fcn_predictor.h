@@ -56,6 +56,10 @@ struct FcnPredictorConfig {
   int peak_min_distance_px{10};   ///< GG-CNN uses 20 px on 300 px inputs; 10 for 156 px crops
   float peak_threshold{0.2f};     ///< GG-CNN's; top_k keeps only peaks above it (the best is always kept)
   int top_k{5};
+  /// Candidates only this far (px) from the crop's centre, where the ROI lies unless the crop is
+  /// clipped at the image border: the operator chose the part there, and peaks on neighbours are
+  /// wasted candidates. 0: anywhere in the crop.
+  double max_peak_distance_px{0.0};
   double grasp_max_width_px{150.0};  ///< scale of the width channel
 
   /// Throws std::invalid_argument naming the field.

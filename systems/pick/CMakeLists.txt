@@ -1,5 +1,6 @@
 target_sources(tracepick PRIVATE
   collision_filter.cc
+  depth_clearance.cc
   grasp_pose_block.cc
   grasp_planner.cc
   grasp_pose_solver.cc

@@ -56,6 +56,7 @@ const char* to_string(GraspPlans::Status status) {
 void GraspPlannerConfig::Validate() const {
   RequireNonNegative("jaw_quality_weight", jaw_quality_weight);
   RequirePositive("pre_grasp_distance", pre_grasp_distance);
+  RequireNonNegative("descent_distance", descent_distance);
   RequirePositive("max_roi_distance", max_roi_distance);
   RequirePositive("max_roi_height_step", max_roi_height_step);
   RequireNonNegative("min_pad_holding_force", min_pad_holding_force);
@@ -68,12 +69,19 @@ void GraspPlannerConfig::Validate() const {
     throw std::invalid_argument("GraspPlannerConfig: suction_max_tilt must be < 0.5 rad and suction_tilt_directions >= 0");
   }
   RequirePositive("pad_flatness_rms", pad_flatness_rms);
+  RequireNonNegative("pad_search_radius", pad_search_radius);
+  RequirePositive("pad_search_step", pad_search_step);
+  if (!(pad_weight_medium > 0.0 && pad_weight_medium <= 1.0 && pad_weight_small > 0.0 && pad_weight_small <= 1.0)) {
+    throw std::invalid_argument("GraspPlannerConfig: pad_weight_medium and pad_weight_small must be in (0, 1], got " +
+                                std::to_string(pad_weight_medium) + " and " + std::to_string(pad_weight_small));
+  }
   if (!(pad_min_inlier_share > 0.0 && pad_min_inlier_share <= 1.0)) {
     throw std::invalid_argument("GraspPlannerConfig: pad_min_inlier_share must be in (0, 1], got " +
                                 std::to_string(pad_min_inlier_share));
   }
   if (rim_samples < 3) throw std::invalid_argument("GraspPlannerConfig: rim_samples must be >= 3");
   RequirePositive("rim_tolerance", rim_tolerance);
+  RequireNonNegative("rim_margin", rim_margin);
   if (rim_max_misses < 0 || rim_max_misses >= rim_samples) {
     throw std::invalid_argument("GraspPlannerConfig: rim_max_misses must be in [0, rim_samples)");
   }
@@ -89,6 +97,16 @@ void GraspPlannerConfig::Validate() const {
   if (max_candidates < 1) throw std::invalid_argument("GraspPlannerConfig: max_candidates must be >= 1");
   if (max_plans < 1) throw std::invalid_argument("GraspPlannerConfig: max_plans must be >= 1");
   GraspPoseSolver check(pose);  // validates the pose solver settings
+  scene_clearance.Validate();
+}
+
+double GraspPlanner::PadWeight(plants::PadSize pad) const {
+  switch (pad) {
+    case plants::PadSize::kLarge: return 1.0;
+    case plants::PadSize::kMedium: return config_.pad_weight_medium;
+    case plants::PadSize::kSmall: return config_.pad_weight_small;
+  }
+  return 1.0;
 }
 
 struct GraspPlanner::Option {
@@ -101,6 +119,9 @@ GraspPlanner::GraspPlanner(std::shared_ptr<const PickMotionPlanner> motion, Gras
     : motion_(std::move(motion)), config_(std::move(config)) {
   if (!motion_) throw std::invalid_argument("GraspPlanner: the motion planner is null");
   config_.Validate();
+  if (config_.check_scene_clearance) {
+    scene_ = std::make_shared<const DepthClearanceChecker>(motion_->model(), config_.scene_clearance);
+  }
   DeclareAbstractInputPort("candidates", perception::GraspCandidates{});
   DeclareAbstractInputPort(plants::port_names::kCameraFrame, plants::CameraFrame{});
   DeclareVectorInputPort("q", 6);
@@ -131,9 +152,16 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
   std::vector<Option> options;
   const bool suction = config_.gripper != GripperPolicy::kJawOnly;
   const bool jaw = config_.gripper != GripperPolicy::kSuctionOnly;
+  std::vector<std::optional<PadFit>> fits(candidates.suction.size());
+  std::vector<std::string> fit_why(candidates.suction.size());
   if (suction) {
     for (int i = 0; i < static_cast<int>(candidates.suction.size()) && i < config_.max_candidates; ++i) {
-      if (candidates.suction[i].found) options.push_back({false, i, candidates.suction[i].quality});
+      if (!candidates.suction[i].found) continue;
+      // The pad is fitted first (cheap): a candidate only a small pad fits ranks below one the
+      // large pad fits (PadWeight), before any motion is planned.
+      fits[i] = FitPad(candidates.suction[i], *frame, &fit_why[i]);
+      const double weight = fits[i] ? PadWeight(fits[i]->pad) : 1.0;
+      options.push_back({false, i, candidates.suction[i].quality * weight});
     }
   }
   if (jaw) {
@@ -155,26 +183,33 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
   std::optional<Eigen::Vector3d> roi_point;
   if (roi_center && roi_center->allFinite()) {
     const int u = static_cast<int>(std::lround(roi_center->x())), v = static_cast<int>(std::lround(roi_center->y()));
-    // The near quartile of the depths around the pixel: the touched part's surface, not the
-    // floor seen through a bore or past an edge the pen point lies close to.
+    // The near tenth of the depths within 8 px (~9 mm at 0.45 m) of the pixel: the touched
+    // part's surface, not the floor seen through a bore or past an edge the pen point lies
+    // close to (the tracker's few millimetres of error put it there often), and not a lone
+    // speckle.
     std::vector<float> depths;
-    for (int dv = -5; dv <= 5; ++dv) {
-      for (int du = -5; du <= 5; ++du) {
-        if (du * du + dv * dv <= 25 && frame->depth.IsValid(u + du, v + dv)) depths.push_back(frame->depth(u + du, v + dv));
+    for (int dv = -8; dv <= 8; ++dv) {
+      for (int du = -8; du <= 8; ++du) {
+        if (du * du + dv * dv <= 64 && frame->depth.IsValid(u + du, v + dv)) depths.push_back(frame->depth(u + du, v + dv));
       }
     }
     if (!depths.empty()) {
-      auto quartile = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 4);
-      std::nth_element(depths.begin(), quartile, depths.end());
-      roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), *quartile, frame->X_RC, frame->intrinsics);
+      auto near = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 10);
+      std::nth_element(depths.begin(), near, depths.end());
+      roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), *near, frame->X_RC, frame->intrinsics);
     }
   }
   for (const Option& option : options) {
     if (static_cast<int>(result.plans.size()) >= config_.max_plans) break;
     std::string why;
-    std::optional<GraspPlan> plan =
-        option.jaw ? PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why)
-                   : PlanSuction(candidates.suction[option.index], option.index, *frame, q, &why);
+    std::optional<GraspPlan> plan;
+    if (option.jaw) {
+      plan = PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why);
+    } else if (fits[option.index]) {
+      plan = PlanSuction(candidates.suction[option.index], option.index, *fits[option.index], *frame, q, &why);
+    } else {
+      why = fit_why[option.index];
+    }
     if (plan && roi_point && (plan->p_RS - *roi_point).norm() > config_.max_roi_distance) {
       why = Mm((plan->p_RS - *roi_point).norm()) + " from the touched point (more than " +
             Mm(config_.max_roi_distance) + "): likely another part";
@@ -195,7 +230,10 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
   if (result.plans.empty()) {
     result.status = GraspPlans::Status::kNoFeasible;
     result.message = "no candidate is executable";
-    if (!result.rejected.empty()) result.message += " (first: " + result.rejected.front() + ")";
+    for (std::size_t i = 0; i < result.rejected.size(); ++i) {
+      result.message += (i == 0 ? " (" : " | ") + result.rejected[i];
+    }
+    if (!result.rejected.empty()) result.message += ")";
     return result;
   }
   result.status = GraspPlans::Status::kOk;
@@ -203,9 +241,8 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
   return result;
 }
 
-std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCandidate& c, int index,
-                                                   const plants::CameraFrame& frame, const motion::Vector6d& q,
-                                                   std::string* why) const {
+std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::SuctionCandidate& c,
+                                                         const plants::CameraFrame& frame, std::string* why) const {
   std::vector<plants::PadSize> pads;
   switch (config_.pad) {
     case PadPolicy::kAuto: pads = {plants::PadSize::kLarge, plants::PadSize::kMedium, plants::PadSize::kSmall}; break;
@@ -213,68 +250,94 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
     case PadPolicy::kMedium: pads = {plants::PadSize::kMedium}; break;
     case PadPolicy::kSmall: pads = {plants::PadSize::kSmall}; break;
   }
+  // Pixels per metre at the candidate's depth, for the local search.
+  const float d0 = frame.depth.Contains(static_cast<int>(std::lround(c.u)), static_cast<int>(std::lround(c.v)))
+                       ? frame.depth.MedianDepth(static_cast<int>(std::lround(c.u)), static_cast<int>(std::lround(c.v)), 3)
+                       : 0.0f;
+  const double px_per_m = d0 > 0.0f ? frame.intrinsics.fx() / d0 : 0.0;
   std::string reasons;
   for (const plants::PadSize pad : pads) {
     const double r = 0.5 * plants::PadDiameter(pad);
+    const std::string name = std::string("pad ") + plants::PadName(pad);
     if (M_PI * r * r * config_.pad_pressure_difference < config_.min_pad_holding_force) {
-      reasons += std::string("pad ") + plants::PadName(pad) + ": too weak for the heaviest part; ";
+      reasons += name + ": too weak for the heaviest part; ";
       continue;
     }
     GraspPoseSolverConfig pose = config_.pose;
     pose.tool = GraspTool::kSuction;
     pose.radius_unit = RadiusUnit::kMetres;
-    pose.neighbourhood_radius = 0.5 * plants::PadDiameter(pad);
+    pose.neighbourhood_radius = r;
     pose.pre_grasp_offset = config_.pre_grasp_distance;
-    const GraspPoseResult solved =
-        GraspPoseSolver(pose).Solve(c.u, c.v, frame.depth, frame.intrinsics, frame.X_RC);
-    const std::string name = std::string("pad ") + plants::PadName(pad);
-    if (!solved.ok()) {
-      reasons += name + ": " + solved.reason() + "; ";
-      continue;
+    const GraspPoseSolver solver(pose);
+    // Where the pad fits: the candidate's pixel, or else the nearest of a few rings around it (a
+    // network's peak a few millimetres from an edge or a bore is still the right face).
+    std::string first_why;
+    const auto fits = [&](double u, double v) -> std::optional<PadFit> {
+      std::string failed;
+      const GraspPoseResult solved = solver.Solve(u, v, frame.depth, frame.intrinsics, frame.X_RC);
+      if (!solved.ok()) {
+        failed = solved.reason();
+      } else {
+        const double share = solved.num_valid > 0 ? static_cast<double>(solved.num_inliers) / solved.num_valid : 0.0;
+        const int misses = CountRimMisses(solved, r + config_.rim_margin, frame);
+        if (config_.pad == PadPolicy::kAuto &&
+            (solved.plane_rms > config_.pad_flatness_rms || share < config_.pad_min_inlier_share)) {
+          failed = "not flat (plane RMS " + Mm(solved.plane_rms) + ", " + std::to_string(static_cast<int>(100 * share)) +
+                   " % inliers)";
+        } else if (misses > config_.rim_max_misses) {
+          failed = std::to_string(misses) + " of " + std::to_string(config_.rim_samples) + " rim points off the surface";
+        } else {
+          return PadFit{pad, u, v, solved};
+        }
+      }
+      if (first_why.empty()) first_why = failed;
+      return std::nullopt;
+    };
+    if (auto fit = fits(c.u, c.v)) return fit;
+    if (px_per_m > 0.0 && config_.pad_search_radius > 0.0) {
+      for (double ring = config_.pad_search_step; ring <= config_.pad_search_radius + 1e-9; ring += config_.pad_search_step) {
+        for (int k = 0; k < 8; ++k) {
+          const double a = M_PI / 4.0 * k;
+          if (auto fit = fits(c.u + ring * px_per_m * std::cos(a), c.v + ring * px_per_m * std::sin(a))) return fit;
+        }
+      }
     }
-    const double share = solved.num_valid > 0 ? static_cast<double>(solved.num_inliers) / solved.num_valid : 0.0;
-    if (config_.pad == PadPolicy::kAuto && (solved.plane_rms > config_.pad_flatness_rms ||
-                                            share < config_.pad_min_inlier_share)) {
-      reasons += name + ": not flat (plane RMS " + Mm(solved.plane_rms) + ", " +
-                 std::to_string(static_cast<int>(100 * share)) + " % inliers); ";
-      continue;
-    }
-    const int misses = CountRimMisses(solved, 0.5 * plants::PadDiameter(pad), frame);
-    if (misses > config_.rim_max_misses) {
-      reasons += name + ": " + std::to_string(misses) + " of " + std::to_string(config_.rim_samples) +
-                 " rim points off the surface; ";
-      continue;
-    }
-    GraspPlan plan;
-    plan.tool = GraspTool::kSuction;
-    plan.pad = pad;
-    plan.candidate = index;
-    plan.u = c.u;
-    plan.v = c.v;
-    plan.quality = c.quality;
-    plan.p_RS = solved.p_RT;
-    plan.normal_R = solved.normal_R;
-    plan.X_RT = MovedAlongZ(solved.X_RT, config_.suction_press);
-    plan.X_RT_pre = MovedAlongZ(solved.X_RT, -config_.pre_grasp_distance);
-    std::string motion_why;
-    if (FinishPlan(q, /*free_yaw=*/true, &plan, &motion_why)) return plan;
-    // Blocked (a bin wall next to the part): tilt the approach about the pad centre, within what
-    // the pad's seal tolerates, in a few directions.
-    for (int k = 0; k < config_.suction_tilt_directions && config_.suction_max_tilt > 0.0; ++k) {
-      const double a = 2.0 * M_PI * k / config_.suction_tilt_directions;
-      const Eigen::AngleAxisd tilt(config_.suction_max_tilt, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
-      GraspPlan tilted = plan;
-      const Eigen::Isometry3d X_RS = solved.X_RT * tilt;  // tilted about the surface point
-      tilted.X_RT = MovedAlongZ(X_RS, config_.suction_press);
-      tilted.X_RT_pre = MovedAlongZ(X_RS, -config_.pre_grasp_distance);
-      std::string tilted_why;
-      if (FinishPlan(q, /*free_yaw=*/true, &tilted, &tilted_why)) return tilted;
-    }
-    // Another pad does not change the reachability: stop here.
-    *why = name + ": " + motion_why;
-    return std::nullopt;
+    reasons += name + ": " + first_why + "; ";
   }
   *why = reasons.empty() ? "no pad fits" : reasons.substr(0, reasons.size() - 2);
+  return std::nullopt;
+}
+
+std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCandidate& c, int index,
+                                                   const PadFit& fit, const plants::CameraFrame& frame,
+                                                   const motion::Vector6d& q, std::string* why) const {
+  const GraspPoseResult& solved = fit.solved;
+  GraspPlan plan;
+  plan.tool = GraspTool::kSuction;
+  plan.pad = fit.pad;
+  plan.candidate = index;
+  plan.u = fit.u;
+  plan.v = fit.v;
+  plan.quality = c.quality;
+  plan.p_RS = solved.p_RT;
+  plan.normal_R = solved.normal_R;
+  plan.X_RT = MovedAlongZ(solved.X_RT, config_.suction_press);
+  plan.X_RT_pre = MovedAlongZ(solved.X_RT, -config_.pre_grasp_distance);
+  std::string motion_why;
+  if (FinishPlan(q, /*free_yaw=*/true, frame, &plan, &motion_why)) return plan;
+  // Blocked (a bin wall or a part next to the target): tilt the approach about the pad centre,
+  // within what the pad's seal tolerates, in a few directions.
+  for (int k = 0; k < config_.suction_tilt_directions && config_.suction_max_tilt > 0.0; ++k) {
+    const double a = 2.0 * M_PI * k / config_.suction_tilt_directions;
+    const Eigen::AngleAxisd tilt(config_.suction_max_tilt, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0));
+    GraspPlan tilted = plan;
+    const Eigen::Isometry3d X_RS = solved.X_RT * tilt;  // tilted about the surface point
+    tilted.X_RT = MovedAlongZ(X_RS, config_.suction_press);
+    tilted.X_RT_pre = MovedAlongZ(X_RS, -config_.pre_grasp_distance);
+    std::string tilted_why;
+    if (FinishPlan(q, /*free_yaw=*/true, frame, &tilted, &tilted_why)) return tilted;
+  }
+  *why = std::string("pad ") + plants::PadName(fit.pad) + ": " + motion_why;
   return std::nullopt;
 }
 
@@ -334,7 +397,7 @@ std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate&
   const Eigen::Isometry3d X_tcp = solved.X_RT * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
   plan.X_RT = MovedAlongZ(X_tcp, grip_depth);
   plan.X_RT_pre = MovedAlongZ(X_tcp, -config_.pre_grasp_distance);
-  if (!FinishPlan(q, /*free_yaw=*/false, &plan, why)) return std::nullopt;
+  if (!FinishPlan(q, /*free_yaw=*/false, frame, &plan, why)) return std::nullopt;
   return plan;
 }
 
@@ -361,7 +424,8 @@ int GraspPlanner::CountRimMisses(const GraspPoseResult& solved, double radius, c
   return misses;
 }
 
-bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPlan* plan, std::string* why) const {
+bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame,
+                              GraspPlan* plan, std::string* why) const {
   const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, free_yaw, /*symmetric_yaw=*/!free_yaw);
   if (!pre.ok) {
     *why = "pre-grasp pose: " + pre.reason;
@@ -372,6 +436,11 @@ bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPla
   plan->X_RT_pre = pre.X_RF;
   plan->X_RT.linear() = plan->X_RT.linear() * turn;
   plan->q_pre = pre.q;
+  plan->q_above = pre.q;
+  if (config_.descent_distance > 0.0) {
+    const FrameIk above = motion_->Solve(plan->tcp_frame(), MovedAlongZ(pre.X_RF, -config_.descent_distance), pre.q);
+    if (above.ok && (above.q - pre.q).cwiseAbs().maxCoeff() < 0.5) plan->q_above = above.q;  // same IK branch
+  }
   // The end of the approach touches the part (and what it lies on): not checked for the pad; the
   // jaw's fingers go down beside the part, where the depth image showed room.
   const double unchecked = plan->tool == GraspTool::kSuction ? std::max(0.0, config_.suction_press) + 0.005 : plan->grip_depth_m;
@@ -381,6 +450,44 @@ bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPla
     return false;
   }
   plan->approach = approach.waypoints;
+  return SceneClear(*plan, q, frame, plan->tool == GraspTool::kSuction ? unchecked : 0.0, why);
+}
+
+bool GraspPlanner::SceneClear(const GraspPlan& plan, const motion::Vector6d& q, const plants::CameraFrame& frame,
+                              double unchecked, std::string* why) const {
+  if (!scene_) return true;
+  // The fingers as the sequencer sets them: together beside a pad, open to the plan's gap for
+  // the jaw.
+  const double finger = plan.tool == GraspTool::kSuction ? 0.0 : 0.5 * plan.jaw_opening_m;
+  Eigen::VectorXd q7(7);
+  const auto check = [&](const motion::Vector6d& q6, const char* where) {
+    q7 << q6, finger;
+    const DepthClearanceResult hit = scene_->Check(q7, frame);
+    if (!hit.clear) *why = std::string(where) + ": " + hit.Describe();
+    return hit.clear;
+  };
+  if (!check(plan.q_pre, "pre-grasp pose")) return false;
+  // The move there, through q_above: the sequencer goes straight in joint space when the static
+  // cell allows.
+  const auto segment_clear = [&](const motion::Vector6d& a, const motion::Vector6d& b) {
+    const motion::Vector6d d = b - a;
+    // 0.02 rad steps: ~4 mm at the gripper for the wrist joints, ~2 cm for the base (the arm is
+    // high above the parts while the base turns much).
+    const int steps = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / 0.02)));
+    for (int i = 1; i <= steps; ++i) {
+      if (!check(a + d * (static_cast<double>(i) / steps), "move to the pre-grasp pose")) return false;
+    }
+    return true;
+  };
+  if (!segment_clear(q, plan.q_above) || !segment_clear(plan.q_above, plan.q_pre)) return false;
+  // Waypoints are evenly spaced along the line: skip those within `unchecked` of its end.
+  const double length = (plan.X_RT.translation() - plan.X_RT_pre.translation()).norm();
+  const std::size_t n = plan.approach.size();
+  for (std::size_t i = 1; i < n; ++i) {
+    const double to_end = n > 1 ? length * static_cast<double>(n - 1 - i) / static_cast<double>(n - 1) : 0.0;
+    if (to_end < unchecked) break;
+    if (!check(motion::Vector6d(plan.approach[i]), "approach")) return false;
+  }
   return true;
 }
 

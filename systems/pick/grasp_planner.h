@@ -11,6 +11,7 @@
 #include "tracepick/perception/grasp_candidates.h"
 #include "tracepick/plants/plant_ports.h"
 #include "tracepick/systems/framework/leaf_system.h"
+#include "tracepick/systems/pick/depth_clearance.h"
 #include "tracepick/systems/pick/grasp_pose_solver.h"
 #include "tracepick/systems/pick/gripper_policy.h"
 #include "tracepick/systems/pick/pick_motion_planner.h"
@@ -34,6 +35,10 @@ struct GraspPlan {
   double jaw_opening_m{0.04};  ///< jaw gap for the approach (jaw only)
   double grip_depth_m{0.0};    ///< how far the jaw tips go below the surface point (jaw only)
   motion::Vector6d q_pre{motion::Vector6d::Zero()};
+  /// The arm above the pre-grasp pose (GraspPlannerConfig::descent_distance farther back along
+  /// the approach, same yaw): the move there goes through it, so the tool comes down onto the
+  /// part instead of sweeping sideways through its neighbours. Equals q_pre when unreachable.
+  motion::Vector6d q_above{motion::Vector6d::Zero()};
   std::vector<Eigen::VectorXd> approach;  ///< dense joint path pre-grasp -> grip (q_pre first)
   /// "suction_L", "suction_M", "suction_S" or "jaw" (the gripper names of trials.jsonl).
   std::string GripperName() const;
@@ -69,6 +74,10 @@ struct GraspPlannerConfig {
   GraspPoseSolverConfig pose;
   /// The pre-grasp pose is this far back from the grip along the approach (m).
   double pre_grasp_distance{0.04};
+  /// The descent onto the pre-grasp pose starts this much farther back (m): a joint move from
+  /// the capture pose straight to the pre-grasp pose can swing the gripper through parts next to
+  /// the target. 0: no descent waypoint.
+  double descent_distance{0.10};
   /// Where the approach ends, past the measured surface (m; negative: short of it). The plant's
   /// vacuum seals with the surface up to 2 mm in front of the lip, and after the seal the pad
   /// no longer touches the part, so pressing on would drive the part into what it lies on: stop
@@ -83,6 +92,15 @@ struct GraspPlannerConfig {
   double pad_flatness_rms{0.002};
   /// Fewest plane inliers, as a share of the disc's valid depths, for a flat pad disc.
   double pad_min_inlier_share{0.9};
+  /// When the pad does not fit at the candidate's pixel, it is tried on rings pad_search_step
+  /// apart out to pad_search_radius (m) around it, 8 directions each; the nearest fit is used.
+  double pad_search_radius{0.012};
+  double pad_search_step{0.004};
+  /// Suction candidates' scores are multiplied by these for the pad that fits them, so a
+  /// candidate the 30 mm pad fits comes before a slightly better one only a small pad fits:
+  /// the 10 mm pad holds 1/9 of the force and 1/27 of the peel moment of the 30 mm one.
+  double pad_weight_medium{0.5};
+  double pad_weight_small{0.25};
   /// Pads whose holding force (pad area x pad_pressure_difference) is below this (N) are not
   /// used: set it from the heaviest part the cell handles x g x a safety factor (a vacuum
   /// gripper cannot weigh a part before lifting it). 0 = any pad.
@@ -93,8 +111,11 @@ struct GraspPlannerConfig {
   /// rim_tolerance (m) of the plane (a hole or an edge counts as a miss); at most rim_max_misses
   /// may miss (noise).
   int rim_samples{36};
-  double rim_tolerance{0.0025};
+  double rim_tolerance{0.0015};
   int rim_max_misses{2};
+  /// The rim is checked this much (m) outside the pad's radius: a pixel is ~1.2 mm at 0.45 m,
+  /// and a pad whose lip overlaps a bore or an edge by half a millimetre does not seal.
+  double rim_margin{0.0015};
   /// Jaw: clearance added to each side of the proposed width (m, as far as the opening allows),
   /// the least total clearance (m) for a part to count as fitting, and the jaw's range (m).
   double jaw_clearance{0.006};
@@ -112,6 +133,10 @@ struct GraspPlannerConfig {
   /// ... or whose surface point lies more than this (m) deeper or higher than the touched point
   /// (along R's z): a step down to the floor or up onto a neighbour.
   double max_roi_height_step{0.02};
+  /// Check the tool against the parts the depth image shows (DepthClearanceChecker) at the
+  /// pre-grasp pose and along the approach: the motion planner knows only the table and the bin.
+  bool check_scene_clearance{true};
+  DepthClearanceOptions scene_clearance;
   /// Candidates tried per list, and executable plans kept.
   int max_candidates{6};
   int max_plans{4};
@@ -131,7 +156,7 @@ struct GraspPlannerConfig {
 /// against the surface normal), given a pad size (PadPolicy::kAuto: the largest flat disc) or a
 /// jaw opening and grip depth from the depth beside the part, then IK (collision-free, free yaw
 /// for the pad, half-turn symmetry for the jaw) at the pre-grasp pose and a collision-checked
-/// straight approach. Refused candidates are listed with the reason. Computed on demand and
+/// straight approach, both also checked against the parts the depth image shows. Refused candidates are listed with the reason. Computed on demand and
 /// cached until an input changes: the sequencer evaluates it once per capture. A frame with an
 /// empty depth image (a dropped frame) gives kNoFrame, never an exception.
 class GraspPlanner final : public systems::LeafSystem {
@@ -144,17 +169,33 @@ class GraspPlanner final : public systems::LeafSystem {
 
  private:
   struct Option;  // one candidate in policy order
+  /// A pad that fits a suction candidate, where (u, v) and the plane there.
+  struct PadFit {
+    plants::PadSize pad;
+    double u, v;
+    GraspPoseResult solved;
+  };
   void CalcPlans(const systems::Context& context, GraspPlans* plans) const;
-  std::optional<GraspPlan> PlanSuction(const perception::SuctionCandidate& c, int index,
+  double PadWeight(plants::PadSize pad) const;
+  /// The largest pad (kAuto) flat and with its rim on the surface at the candidate or near it.
+  std::optional<PadFit> FitPad(const perception::SuctionCandidate& c, const plants::CameraFrame& frame,
+                               std::string* why) const;
+  std::optional<GraspPlan> PlanSuction(const perception::SuctionCandidate& c, int index, const PadFit& fit,
                                        const plants::CameraFrame& frame, const motion::Vector6d& q,
                                        std::string* why) const;
   std::optional<GraspPlan> PlanJaw(const perception::GraspCandidate& c, int index, const plants::CameraFrame& frame,
                                    const motion::Vector6d& q, std::string* why) const;
-  bool FinishPlan(const motion::Vector6d& q, bool free_yaw, GraspPlan* plan, std::string* why) const;
+  bool FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame, GraspPlan* plan,
+                  std::string* why) const;
+  /// The tool's clearance from the seen scene on the way from q (the arm now) to q_pre, there,
+  /// and along the approach (the last `unchecked` metres excluded, where the pad meets the part).
+  bool SceneClear(const GraspPlan& plan, const motion::Vector6d& q, const plants::CameraFrame& frame,
+                  double unchecked, std::string* why) const;
   int CountRimMisses(const GraspPoseResult& solved, double radius, const plants::CameraFrame& frame) const;
 
   std::shared_ptr<const PickMotionPlanner> motion_;
   GraspPlannerConfig config_;
+  std::shared_ptr<const DepthClearanceChecker> scene_;  ///< null when check_scene_clearance is off
 };
 
 }  // namespace tracepick::pick

@@ -24,6 +24,7 @@ struct PickSequencer::State {
   bool view_requested{false};
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
+  bool lifted_clear{false};    // the lift's first, straight part (out along the approach) is done
   PickCause attempt_failure{PickCause::kOk};
   std::string attempt_message;
 };
@@ -191,7 +192,9 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         s->gripper.speed_mm_s = config_.jaw_speed_mm_s;
         s->gripper.force_n = config_.jaw_force_n;
       }
-      const JointPath path = motion_->PlanJoint(q, plan().q_pre, s->request.sequence + 1);
+      // Down onto the pre-grasp pose from above it (GraspPlan::q_above), not sideways.
+      JointPath path = motion_->PlanJoint(q, plan().q_above, s->request.sequence + 1);
+      if (path.ok && plan().q_above != plan().q_pre) path.waypoints.push_back(plan().q_pre);
       if (path.ok) {
         request_motion(path.waypoints, false, config_.move_speed);
         enter(PickPhase::kMoveToPreGrasp, 30.0);
@@ -333,16 +336,10 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (held()) {
         out.grip_point_R = motion_->CalcFramePose(plan().tcp_frame(), q).translation();
         out.attached_part_id = gripper.attached_part_id;
-        // Lift: a joint move to the pose lift_height straight above (short, so nearly straight;
-        // timed point-to-point, which is much faster than following dense line samples).
-        Eigen::Isometry3d X_up = motion_->CalcFramePose(plan().tcp_frame(), q);
-        X_up.translation().z() = std::max(X_up.translation().z() + config_.lift_height, config_.min_lift_z);
-        const FrameIk up = motion_->Solve(plan().tcp_frame(), X_up, q);
-        if (up.ok) {
-          request_motion({up.q}, false, config_.lift_speed * PayloadSpeedFactor(plan()));
-        } else {
-          request_motion(Reversed(plan().approach), true, config_.lift_speed);  // back out the way it came
-        }
+        // Lift, first out the way the tool came in (straight along the approach: the part leaves
+        // its neighbours and the floor without being dragged sideways), then up (below).
+        request_motion(Reversed(plan().approach), true, config_.lift_speed * PayloadSpeedFactor(plan()));
+        s->lifted_clear = false;
         enter(PickPhase::kLift, 30.0);
         return;
       }
@@ -367,6 +364,18 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         return;
       }
       if (!motion_done()) return;
+      if (lifting && !s->lifted_clear) {
+        // Then a joint move to lift_height above, over the bin's rim (timed point-to-point, much
+        // faster than following dense line samples; the part is clear of the others now).
+        s->lifted_clear = true;
+        Eigen::Isometry3d X_up = motion_->CalcFramePose(plan().tcp_frame(), q);
+        X_up.translation().z() = std::max(X_up.translation().z() + config_.lift_height, config_.min_lift_z);
+        const FrameIk up = motion_->Solve(plan().tcp_frame(), X_up, q);
+        if (up.ok) {
+          request_motion({up.q}, false, config_.lift_speed * PayloadSpeedFactor(plan()));
+          return;
+        }
+      }
       if (lifting) {
         const FrameIk place = motion_->Solve(plan().tcp_frame(), LookingDown(config_.place_point_R), q, true);
         if (!place.ok) {

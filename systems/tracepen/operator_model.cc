@@ -55,6 +55,8 @@ void OperatorConfig::Validate() const {
   }
   if (!(max_tilt_rad > 0.0) || !(max_tilt_rad < M_PI / 2)) Bad("max_tilt_rad must be in (0, pi/2), got " + std::to_string(max_tilt_rad));
   CheckNonNegative("edge_margin_m", edge_margin_m);
+  CheckNonNegative("min_face_margin_m", min_face_margin_m);
+  if (!(central_share > 0.0 && central_share <= 1.0)) Bad("central_share must be in (0, 1], got " + std::to_string(central_share));
   if (candidates < 1) Bad("candidates must be >= 1, got " + std::to_string(candidates));
   CheckNonNegative("placement_sigma_m", placement_sigma_m);
   CheckNonNegative("tracker_sigma_m", tracker_sigma_m);
@@ -110,17 +112,18 @@ double OperatorModel::TrackerSigma(const Eigen::Vector3d& p_P) const {
   return config_.tracker_sigma_m + config_.tracker_sigma_per_m * (p_P - config_.sweet_spot_P).norm();
 }
 
-const OperatorModel::TypeMesh* OperatorModel::Choose(const plants::PartPoses& parts, RandomGenerator* rng,
-                                                     const plants::PartPose** part, std::string* reason) const {
+std::vector<const plants::PartPose*> OperatorModel::Choose(const plants::PartPoses& parts, RandomGenerator* rng,
+                                                          std::string* reason) const {
   std::vector<const plants::PartPose*> known;
   for (const auto& p : parts) {
     if (types_.count(p.type)) known.push_back(&p);
   }
   if (known.empty()) {
     *reason = parts.empty() ? "no parts in the scene" : "no part in the scene has a mesh (types unknown to the operator)";
-    return nullptr;
+    return {};
   }
   const plants::PartPose* chosen = nullptr;
+  std::vector<const plants::PartPose*> order;  // topmost: every part that faces up, highest first
   switch (config_.policy) {
     case TargetPolicy::kTopmost: {
       // The highest part that shows a face the pen can touch (a person skips a part standing
@@ -135,9 +138,9 @@ const OperatorModel::TypeMesh* OperatorModel::Choose(const plants::PartPoses& pa
         }
         return false;
       };
-      double best = -std::numeric_limits<double>::infinity();
-      double best_any = best;
+      double best_any = -std::numeric_limits<double>::infinity();
       const plants::PartPose* highest = nullptr;
+      std::vector<std::pair<double, const plants::PartPose*>> up;
       for (const auto* p : known) {
         double top = -std::numeric_limits<double>::infinity();
         for (const auto& v : types_.at(p->type).mesh.vertices) top = std::max(top, (p->X_RP * v).z());
@@ -145,13 +148,36 @@ const OperatorModel::TypeMesh* OperatorModel::Choose(const plants::PartPoses& pa
           best_any = top;
           highest = p;
         }
-        if (top > best && faces_up(p)) {
-          best = top;
-          chosen = p;
+        if (faces_up(p)) up.emplace_back(top, p);
+      }
+      // Highest first; equal heights by id, so the order never depends on the scene's listing.
+      std::sort(up.begin(), up.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second->id < b.second->id;
+      });
+      for (const auto& entry : up) order.push_back(entry.second);
+      if (order.empty()) order.push_back(highest);  // none faces up: Touch says so for the highest
+      return order;
+    }
+    case TargetPolicy::kRandomFree: {
+      // Parts with a face up, in random order (Fisher-Yates on the seeded generator).
+      const double cos_tilt = std::cos(config_.max_tilt_rad);
+      for (const auto* p : known) {
+        const TriangleMesh& mesh = types_.at(p->type).mesh;
+        for (const Eigen::Vector3i& t : mesh.triangles) {
+          const Eigen::Vector3d n =
+              (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+          if (n.norm() > 0.0 && (p->X_RP.linear() * n).normalized().z() >= cos_tilt) {
+            order.push_back(p);
+            break;
+          }
         }
       }
-      if (!chosen) chosen = highest;  // none faces up: Touch says so for the highest
-      break;
+      for (std::size_t i = order.size(); i > 1; --i) {
+        const auto j = std::min(i - 1, static_cast<std::size_t>(rng->Uniform() * static_cast<double>(i)));
+        std::swap(order[i - 1], order[j]);
+      }
+      if (order.empty()) order.push_back(known.front());  // none faces up: Touch says so
+      return order;
     }
     case TargetPolicy::kRandom: {
       const auto i = std::min(known.size() - 1, static_cast<size_t>(rng->Uniform() * known.size()));
@@ -166,19 +192,32 @@ const OperatorModel::TypeMesh* OperatorModel::Choose(const plants::PartPoses& pa
       if (!chosen) {
         *reason = config_.named_id > 0 ? "the named part id " + std::to_string(config_.named_id) + " is not in the scene"
                                        : "no part of the named type '" + config_.named_type + "' in the scene";
-        return nullptr;
+        return {};
       }
       break;
   }
-  *part = chosen;
-  return &types_.at(chosen->type);
+  return {chosen};
 }
 
 TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator* rng) const {
   TouchSample out;
-  const plants::PartPose* part = nullptr;
-  const TypeMesh* type = Choose(parts, rng, &part, &out.reason);
-  if (!type) return out;
+  const std::vector<const plants::PartPose*> choices = Choose(parts, rng, &out.reason);
+  if (choices.empty()) return out;
+  // A person passes over a part with no spot to touch (a plate standing on its edge, a face that
+  // is covered) and touches the next one down; the last choice is aimed at regardless.
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    out = TouchSample{};
+    if (AimAt(*choices[i], parts, rng, /*need_good_spot=*/i + 1 < choices.size(), &out)) break;
+    if (i + 1 == choices.size()) return out;
+  }
+  return AddErrors(parts, rng, out);
+}
+
+bool OperatorModel::AimAt(const plants::PartPose& target, const plants::PartPoses& parts, RandomGenerator* rng,
+                          bool need_good_spot, TouchSample* result) const {
+  TouchSample& out = *result;
+  const plants::PartPose* part = &target;
+  const TypeMesh* type = &types_.at(part->type);
   out.part_id = part->id;
   const TriangleMesh& mesh = type->mesh;
   const Eigen::Isometry3d& X_RO = part->X_RP;  // part frame O in R (the plant names it X_RP)
@@ -203,7 +242,7 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
   if (faces.empty()) {
     out.reason = "part " + std::to_string(part->id) + " ('" + part->type + "') has no surface facing up within " +
                  std::to_string(config_.max_tilt_rad) + " rad";
-    return out;
+    return false;
   }
   // Boundary of the up-facing region: edges with not exactly two up-facing triangles.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boundary;
@@ -228,6 +267,12 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
   // Candidates: area-uniform points; aim at a random one far enough from the boundary, or the
   // most central one.
   std::vector<std::pair<Eigen::Vector3d, int>> good;
+  struct Sampled {
+    Eigen::Vector3d p;
+    int face;
+    double distance;  // from the up-facing region's boundary
+  };
+  std::vector<Sampled> sampled;
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
   int best_face = faces[0];
   double best_distance = -1.0;
@@ -245,19 +290,42 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
                                       v * (mesh.vertices[t[2]] - mesh.vertices[t[0]]));
     double d = std::numeric_limits<double>::infinity();
     for (const auto& [a, b] : boundary) d = std::min(d, PointSegmentDistance(p, a, b));
-    if (d >= config_.edge_margin_m) good.emplace_back(p, faces[k]);
+    sampled.push_back({p, faces[k], d});
     if (d > best_distance) {
       best_distance = d;
       best_point = p;
       best_face = faces[k];
     }
   }
+  if (need_good_spot && best_distance < config_.min_face_margin_m) {
+    out.reason = "part " + std::to_string(part->id) + " ('" + part->type + "') shows no face " +
+                 std::to_string(config_.min_face_margin_m) + " m wide to touch";
+    return false;
+  }
+  const double margin = std::min(config_.edge_margin_m, config_.central_share * best_distance);
+  for (const Sampled& s : sampled) {
+    if (s.distance >= margin) good.emplace_back(s.p, s.face);
+  }
   // A person touches what they can see and reach from above: a point with another part (or an
   // overhang of this one) less than 10 cm above it is not a choice.
-  const auto covered = [&](const Eigen::Vector3d& point) {
+  // Each part's box in R, to skip the triangle tests of parts nowhere above the point.
+  std::vector<Eigen::AlignedBox3d> boxes(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto it = types_.find(parts[i].type);
+    if (it == types_.end()) continue;
+    for (const Eigen::Vector3d& v : it->second.mesh.vertices) boxes[i].extend(parts[i].X_RP * v);
+  }
+  const auto covered = [&](const Eigen::Vector3d& point, bool by_others_only = false) {
     const Eigen::Vector3d from = point + 0.001 * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d to = point + 0.1 * Eigen::Vector3d::UnitZ();
-    for (const auto& other : parts) {
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const plants::PartPose& other = parts[i];
+      if (by_others_only && other.id == part->id) continue;
+      const Eigen::AlignedBox3d& box = boxes[i];
+      if (box.isEmpty() || point.x() < box.min().x() || point.x() > box.max().x() || point.y() < box.min().y() ||
+          point.y() > box.max().y() || box.max().z() < from.z() || box.min().z() > to.z()) {
+        continue;
+      }
       const auto it = types_.find(other.type);
       if (it == types_.end()) continue;
       const TriangleMesh& m = it->second.mesh;
@@ -270,6 +338,16 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
     }
     return false;
   };
+  // Nor a part another one lies on (it would not come out): any up-facing sample with another
+  // part above it. Checked only while there are other parts to choose.
+  if (need_good_spot) {
+    for (const Sampled& s : sampled) {
+      if (covered(s.p, /*by_others_only=*/true)) {
+        out.reason = "part " + std::to_string(part->id) + " ('" + part->type + "') lies under another part";
+        return false;
+      }
+    }
+  }
   while (!good.empty()) {
     const auto i = std::min(good.size() - 1, static_cast<size_t>(rng->Uniform() * good.size()));
     if (!covered(good[i].first)) {
@@ -279,9 +357,13 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
     }
     good.erase(good.begin() + static_cast<std::ptrdiff_t>(i));
   }
+  if (good.empty() && need_good_spot) {
+    out.reason = "part " + std::to_string(part->id) + " ('" + part->type + "') has no uncovered point well inside a face";
+    return false;
+  }
   if (good.empty() && covered(best_point)) {
     out.reason = "part " + std::to_string(part->id) + " ('" + part->type + "') has no up-facing point that is not covered";
-    return out;
+    return false;
   }
   const Eigen::Vector3i& t = mesh.triangles[best_face];
   const Eigen::Vector3d n_R =
@@ -294,6 +376,11 @@ TouchSample OperatorModel::Touch(const plants::PartPoses& parts, RandomGenerator
   out.p_R_intended = best_point;
   out.p_R_touched = best_point + config_.placement_sigma_m * (g1 * t1 + g2 * t2);
   out.n_R = n_R;
+  return true;
+}
+
+TouchSample OperatorModel::AddErrors(const plants::PartPoses& parts, RandomGenerator* rng, TouchSample out) const {
+  const Eigen::Vector3d n_R = out.n_R;
   // Occlusion of the stations by the parts (the pen's sensors are above the tip).
   if (!config_.stations_P.empty()) {
     const Eigen::Vector3d sensors_R = out.p_R_touched + config_.pen_sensor_height_m * n_R;

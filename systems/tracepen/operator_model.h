@@ -19,6 +19,10 @@ namespace tracepick::tracepen {
 enum class TargetPolicy {
   kTopmost,  ///< the highest part (highest point) with a face up to touch: what a person reaches first
   kRandom,   ///< uniform over the parts that have a mesh
+  /// A random part among those a person can touch: a face up with an uncovered spot edge_margin
+  /// from its edge, and no other part lying on it (tried in random order; the last one is
+  /// touched regardless). Spreads the trials over every part a bin offers.
+  kRandomFree,
   kNamed,    ///< the part with `named_id`, or else the lowest-id part of type `named_type`
 };
 
@@ -28,10 +32,16 @@ struct OperatorConfig {
   std::string named_type;   ///< kNamed: catalogue type name
   std::int32_t named_id{0};  ///< kNamed: part id (> 0 takes precedence over named_type)
   /// "Good region": surface whose outward normal is within max_tilt of +z_R (suctionable, flat)
-  /// and at least edge_margin from that region's boundary; the operator aims at a random such
-  /// point (of `candidates` area-uniform samples; the most central one if none is far enough).
+  /// and at least min(edge_margin, central_share x the largest distance any point of it has)
+  /// from that region's boundary — a person who knows the 30 mm pad aims well inside a face,
+  /// and at the middle of a face too small for that; the operator aims at a random such point
+  /// (of `candidates` area-uniform samples). A part whose up-facing region has no point
+  /// min_face_margin from its edge (a plate standing on its edge) is passed over when the
+  /// policy offers another.
   double max_tilt_rad{0.26};
-  double edge_margin_m{0.005};
+  double edge_margin_m{0.015};
+  double central_share{0.6};
+  double min_face_margin_m{0.004};
   int candidates{64};
   /// Human placement error: isotropic Gaussian in the surface's tangent plane, per axis (m).
   double placement_sigma_m{0.003};
@@ -97,8 +107,15 @@ class OperatorModel {
     std::vector<std::array<int, 3>> welded;                  // triangle corners after welding
     std::map<std::pair<int, int>, std::vector<int>> edges;  // welded edge -> triangles
   };
-  const TypeMesh* Choose(const plants::PartPoses& parts, RandomGenerator* rng, const plants::PartPose** part,
-                         std::string* reason) const;
+  /// The parts to try, in order (topmost: every part with a face up, highest first).
+  std::vector<const plants::PartPose*> Choose(const plants::PartPoses& parts, RandomGenerator* rng,
+                                              std::string* reason) const;
+  /// The point aimed at on `target` (and its placement error); false with a reason when it has
+  /// no up-facing point, none uncovered, or (need_good_spot) none edge_margin from the edge.
+  bool AimAt(const plants::PartPose& target, const plants::PartPoses& parts, RandomGenerator* rng,
+             bool need_good_spot, TouchSample* out) const;
+  /// Station occlusion and the tracker's error, added to an aimed touch.
+  TouchSample AddErrors(const plants::PartPoses& parts, RandomGenerator* rng, TouchSample out) const;
 
   OperatorConfig config_;
   std::map<std::string, TypeMesh> types_;

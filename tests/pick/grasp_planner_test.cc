@@ -14,9 +14,9 @@ namespace {
 
 using testing::DefaultCellPlanner;
 
-// A top-down capture 0.45 m above a 60 x 20 x 30 mm box (long side along R's x) standing on
-// the table at (0.6, 0.3): exact depth from the box's top and the table.
-plants::CameraFrame BoxFrame() {
+// A top-down capture 0.45 m above a `length` x `width` x 30 mm box (length along R's x)
+// standing on the table at (0.6, 0.3): exact depth from the box's top and the table.
+plants::CameraFrame BoxFrame(double length = 0.06, double width = 0.02) {
   plants::CameraFrame frame;
   frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
   const Eigen::Vector3d top(0.6, 0.3, 0.03);
@@ -29,7 +29,7 @@ plants::CameraFrame BoxFrame() {
       const Eigen::Vector3d o = frame.X_RC.translation();
       const double s_top = (0.03 - o.z()) / ray.z();
       const Eigen::Vector3d p = o + s_top * ray;
-      const bool on_box = std::abs(p.x() - 0.6) < 0.03 && std::abs(p.y() - 0.3) < 0.01;
+      const bool on_box = std::abs(p.x() - 0.6) < 0.5 * length && std::abs(p.y() - 0.3) < 0.5 * width;
       const double s = on_box ? s_top : (0.0 - o.z()) / ray.z();
       frame.depth.set(u, v, static_cast<float>(s));  // z-depth: the ray is scaled to z_C = 1
     }
@@ -71,8 +71,10 @@ TEST(GraspPlannerTest, PlansASuctionPickOnTheBoxTop) {
   EXPECT_LT((end.translation() - plan.X_RT.translation()).norm(), 1e-6);
 }
 
+// A 20 x 20 mm post (like the motor): the vacuum pad, 45 mm beside the jaw and 10 mm lower than
+// its fingertips, stays clear of it.
 TEST(GraspPlannerTest, PlansAJawPickAcrossTheBox) {
-  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame());
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame(0.02));
   GraspPlannerConfig config;
   config.gripper = GripperPolicy::kJawOnly;
   const GraspPlanner planner(DefaultCellPlanner(), config);
@@ -92,6 +94,75 @@ TEST(GraspPlannerTest, PlansAJawPickAcrossTheBox) {
   EXPECT_NEAR(plan.grip_depth_m, config.jaw_max_grip_depth, 1e-9);
   // The fingers close along the tcp's y axis: that must be R's y (either sign).
   EXPECT_GT(std::abs(plan.X_RT.linear().col(1).y()), 0.99) << plan.X_RT.linear();
+}
+
+// Across the 60 mm box the pad would land on the box's end (it reaches 30 to 60 mm from the jaw's
+// centre along the box) at any half-turn: the depth check refuses it, naming the pad.
+TEST(GraspPlannerTest, RefusesAJawPickWhereThePadWouldHitThePart) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame(0.06));
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kJawOnly;
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.6, 0.3, 0.03});
+  candidates.grasp.push_back({true, uv.x(), uv.y(), M_PI / 2, 0.02 * frame->intrinsics.fx() / 0.45, 0.8});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_FALSE(plans.ok());
+  EXPECT_NE(plans.message.find("vacuum_pad_link would be"), std::string::npos) << plans.message;
+}
+
+// A candidate 10 mm from the edge of a 60 x 60 mm top: the 30 mm pad does not fit there, but a
+// few millimetres inwards; the planner moves it there rather than taking the 10 mm pad.
+TEST(GraspPlannerTest, MovesTheLargePadInwardsWhereItFits) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame(0.06, 0.06));
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.62, 0.3, 0.03});  // 10 mm from the +x edge
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  EXPECT_EQ(plan.pad, plants::PadSize::kLarge);
+  // Its rim (15 mm + the 1.5 mm margin) lies on the top now, and it moved no farther than the
+  // search reaches.
+  EXPECT_LE(plan.p_RS.x(), 0.62 - 0.002);
+  EXPECT_LE(std::abs(plan.p_RS.x() - 0.6) + 0.015 + config.rim_margin, 0.03 + 0.0015);
+  EXPECT_LE((plan.p_RS - Eigen::Vector3d(0.62, 0.3, 0.03)).norm(), config.pad_search_radius + 0.002);
+  // Without the search the same candidate gets the 10 mm pad.
+  config.pad_search_radius = 0.0;
+  const GraspPlans unsearched = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(unsearched.ok()) << unsearched.message;
+  EXPECT_EQ(unsearched.plans.front().pad, plants::PadSize::kMedium);
+}
+
+// Two candidates: the better one fits only the 10 mm pad (on the 20 mm wide box), the other the
+// 30 mm pad (on a 60 x 60 mm box beside it). The large pad's plan comes first (pad_weight_medium).
+TEST(GraspPlannerTest, RanksACandidateTheLargePadFitsFirst) {
+  plants::CameraFrame two = BoxFrame(0.06, 0.02);
+  const plants::CameraFrame big = BoxFrame(0.06, 0.06);
+  // Paste the big box 80 mm along +y into the frame (its pixels, shifted by that offset).
+  const Eigen::Vector2d shift = PixelOf(two, {0.6, 0.38, 0.03}) - PixelOf(two, {0.6, 0.3, 0.03});
+  for (int v = 0; v < two.depth.height(); ++v) {
+    for (int u = 0; u < two.depth.width(); ++u) {
+      const int su = u - static_cast<int>(std::lround(shift.x())), sv = v - static_cast<int>(std::lround(shift.y()));
+      if (big.depth.Contains(su, sv) && big.depth(su, sv) < two.depth(u, v) - 0.01f) two.depth.set(u, v, big.depth(su, sv));
+    }
+  }
+  const auto frame = std::make_shared<const plants::CameraFrame>(two);
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d narrow = PixelOf(*frame, {0.6, 0.3, 0.03}), wide = PixelOf(*frame, {0.6, 0.38, 0.03});
+  candidates.suction.push_back({true, narrow.x(), narrow.y(), 0.9});
+  candidates.suction.push_back({true, wide.x(), wide.y(), 0.7});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  ASSERT_EQ(plans.plans.size(), 2u) << (plans.rejected.empty() ? "" : plans.rejected.front());
+  EXPECT_EQ(plans.plans[0].pad, plants::PadSize::kLarge);
+  EXPECT_EQ(plans.plans[0].candidate, 1);
+  EXPECT_NEAR(plans.plans[0].score, 0.7, 1e-9);
+  EXPECT_EQ(plans.plans[1].pad, plants::PadSize::kMedium);
+  EXPECT_NEAR(plans.plans[1].score, 0.9 * config.pad_weight_medium, 1e-9);
 }
 
 TEST(GraspPlannerTest, ReportsDroppedFramesMissingCandidatesAndUnreachableOnes) {

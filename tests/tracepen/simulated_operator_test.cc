@@ -1,6 +1,7 @@
 #include "tracepick/systems/tracepen/simulated_operator.h"
 
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,53 @@ TEST(OperatorModelTest, TopmostSkipsAPartWithNoFaceUp) {
   const TouchSample t = OperatorModel(OperatorConfig{}, Meshes()).Touch(parts, &rng);
   ASSERT_TRUE(t.ok) << t.reason;
   EXPECT_NE(t.part_id, 2);
+}
+
+// A person passes over a plate standing on its 5 mm edge (a face, but too narrow to touch) and
+// over a part another one lies on (it would not come out), and touches the next part down.
+TEST(OperatorModelTest, TopmostPassesOverAPlateOnItsEdgeAndAPartUnderAnother) {
+  plants::PartPoses parts = Scene();
+  // The plate (100 x 100 x 5 mm) on its edge, highest of all: its up-facing face is 5 mm wide.
+  parts[2].X_RP = Eigen::Translation3d(0.6, -0.2, 0.05) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+  RandomGenerator rng(3);
+  TouchSample t = OperatorModel(OperatorConfig{}, Meshes()).Touch(parts, &rng);
+  ASSERT_TRUE(t.ok) << t.reason;
+  EXPECT_EQ(t.part_id, 2);  // the box on top, not the plate
+  // The plate flat across box 2's +x end (box 2's top at 50 mm): box 2 is under it, the plate
+  // is free.
+  parts[2].X_RP = Eigen::Isometry3d(Eigen::Translation3d(0.76, 0.1, 0.05));
+  t = OperatorModel(OperatorConfig{}, Meshes()).Touch(parts, &rng);
+  ASSERT_TRUE(t.ok) << t.reason;
+  EXPECT_EQ(t.part_id, 3);  // the plate on top
+  // A box on the plate's far end: the plate is under it now, and that box is the free one.
+  parts.push_back({4, "box", Eigen::Isometry3d(Eigen::Translation3d(0.79, 0.1, 0.055))});
+  t = OperatorModel(OperatorConfig{}, Meshes()).Touch(parts, &rng);
+  ASSERT_TRUE(t.ok) << t.reason;
+  EXPECT_EQ(t.part_id, 4);
+}
+
+// kRandomFree spreads the touches over every part a person can touch, and never touches a part
+// lying under another while a free one is left.
+TEST(OperatorModelTest, RandomFreeSpreadsTouchesOverTheFreeParts) {
+  OperatorConfig config;
+  config.policy = TargetPolicy::kRandomFree;
+  const OperatorModel model(config, Meshes());
+  RandomGenerator rng(5);
+  std::map<int, int> counts;
+  for (int i = 0; i < 60; ++i) {
+    const TouchSample t = model.Touch(Scene(), &rng);
+    ASSERT_TRUE(t.ok) << t.reason;
+    ++counts[t.part_id];
+  }
+  ASSERT_EQ(counts.size(), 3u);
+  for (const auto& [id, n] : counts) EXPECT_GE(n, 10) << "part " << id;
+  // A box lying on part 1: part 1 is never touched now (the box on it is, among the others).
+  plants::PartPoses parts = Scene();
+  parts.push_back({4, "box", Eigen::Isometry3d(Eigen::Translation3d(0.53, 0.0, 0.02))});
+  counts.clear();
+  for (int i = 0; i < 60; ++i) ++counts[model.Touch(parts, &rng).part_id];
+  EXPECT_EQ(counts.count(1), 0u);
+  EXPECT_GE(counts[4], 5);
 }
 
 // A part lying across another covers it: the operator touches only what is free from above.

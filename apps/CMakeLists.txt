@@ -14,6 +14,7 @@ add_library(tracepick_cli_lib STATIC
   tracepick/evaluate_command.cc
   tracepick/graphviz_render.cc
   tracepick/progress_bar.cc
+  tracepick/run_command.cc
   tracepick/simulate_command.cc
   tracepick/simulate_report.cc
   tracepick/statistics.cc
@@ -27,6 +28,8 @@ target_link_libraries(tracepick_cli_lib PUBLIC tracepick_fcn PRIVATE ${OpenCV_LI
 target_link_libraries(tracepick_cli_lib PUBLIC tracepick_diagrams)
 # dataset generate: scenes settled in the Bullet plant, labels from geometry.
 target_link_libraries(tracepick_cli_lib PUBLIC tracepick_synthetic)
+# run --plant hardware: the real cell.
+target_link_libraries(tracepick_cli_lib PUBLIC tracepick_hardware)
 target_compile_definitions(tracepick_cli_lib PRIVATE
   TRACEPICK_VERSION="${PROJECT_VERSION}"
   TRACEPICK_BUILD_TYPE="$<IF:$<CONFIG:>,unknown,$<CONFIG>>")

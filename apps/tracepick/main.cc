@@ -17,6 +17,7 @@
 #include "tracepick/apps/tracepick/diagram_command.h"
 #include "tracepick/apps/tracepick/evaluate_command.h"
 #include "tracepick/apps/tracepick/progress_bar.h"
+#include "tracepick/apps/tracepick/run_command.h"
 #include "tracepick/apps/tracepick/simulate_command.h"
 #include "tracepick/apps/tracepick/train_command.h"
 #include "tracepick/apps/tracepick/version.h"
@@ -47,6 +48,8 @@ int main(int argc, char** argv) {
   CLI::App* calibrate = AddCalibrateCommand(&app, &calibrate_options);
   SimulateOptions simulate_options;
   CLI::App* simulate = AddSimulateCommand(&app, &simulate_options);
+  RunOptions run_options;
+  CLI::App* run = AddRunCommand(&app, &run_options);
   AddVersionCommand(&app);
 
   // The top level takes no option values, so the first word that is not an option names the
@@ -108,6 +111,10 @@ int main(int argc, char** argv) {
       std::string line = "tracepick";
       for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
       return RunSimulate(simulate_options, line, std::cout, std::cerr, ProgressBar::IsTerminal(stderr));
+    }
+    if (run->parsed()) {
+      command = "tracepick run";
+      return RunRun(run_options, std::cout, std::cerr);
     }
     if (calibrate->parsed()) {
       command = "tracepick calibrate";

@@ -15,7 +15,8 @@ robot:
   servo_gain: 300              # servoj
   double_register_base: 24     # targets in input_double_register_24..29 (0-23: fieldbus/PLC on e-Series)
   sequence_register: 24        # input_int_register_24: command sequence, -1 = stop
-  background_cycle: true       # driver cycles on its own 500 Hz thread
+  background_cycle: false      # false: the plant cycles the driver, one target per state package
+                               # (tracepick run needs this); true: the driver cycles on its own thread
 gripper:
   host: 192.168.1.20
   port: 502
@@ -42,3 +43,12 @@ gripper:
 camera:
   type: replay                 # none | replay (aravis cameras are their own block)
   replay: recordings/bin1/frames.yaml
+tracepen:                      # the pick diagram's pen source (tracepick run)
+  source: udp                  # none | udp (live stream from the tracker bridge) | replay (a recording)
+  address: 0.0.0.0             # udp: address to bind
+  port: 5005                   # udp: port the bridge sends PenDatagrams to
+  calibration: pen_calibration.json   # X_RP from `tracepick calibrate tracepen` (relative to this file)
+  timeout: 0.1                 # s without a sample -> tracking invalid
+  poll_period: 0.005           # udp: s between receiver polls
+  # replay: recordings/pen1.csv   # replay only: CSV or JSON lines (systems/tracepen/replay_pen_source.h)
+# pick_config: pick.yaml       # sequencer / planner / policy / models: the `tracepick simulate` config format

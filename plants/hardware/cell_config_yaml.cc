@@ -34,7 +34,7 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
     throw std::invalid_argument(source + ": " + e.what());
   }
   CellHardwareConfig c;
-  r.Keys(root, "", {"control_period", "camera_period", "urdf", "robot", "gripper", "camera"});
+  r.Keys(root, "", {"control_period", "camera_period", "urdf", "robot", "gripper", "camera", "tracepen", "pick_config"});
   r.Get(root, "control_period", "cell", &c.plant.control_period);
   r.Positive(c.plant.control_period, "control_period");
   r.Get(root, "camera_period", "cell", &c.plant.camera_period);
@@ -158,6 +158,44 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
       if (p.is_relative()) c.camera_replay = (std::filesystem::path(base_dir) / p).string();
     }
   }
+  const auto resolve = [&](std::string* path) {
+    if (!path->empty() && std::filesystem::path(*path).is_relative())
+      *path = (std::filesystem::path(base_dir) / *path).string();
+  };
+  if (const YAML::Node pen = root["tracepen"]) {
+    TracePenConfig& t = c.tracepen;
+    r.Keys(pen, "tracepen", {"source", "address", "port", "replay", "calibration", "timeout", "poll_period"});
+    r.Get(pen, "source", "tracepen", &t.source);
+    if (t.source != "none" && t.source != "udp" && t.source != "replay")
+      r.Fail("tracepen.source", "'" + t.source + "' is not none, udp or replay");
+    // Keys of the other source are mistakes (a replay file under source: udp would be ignored).
+    const std::set<std::string> udp_only{"address", "port", "poll_period"};
+    for (const auto& kv : pen) {
+      const std::string k = kv.first.as<std::string>();
+      if (t.source != "udp" && udp_only.count(k)) r.Fail("tracepen." + k, "only with source: udp (source is " + t.source + ")");
+      if (t.source != "replay" && k == "replay") r.Fail("tracepen.replay", "only with source: replay (source is " + t.source + ")");
+    }
+    r.Get(pen, "address", "tracepen", &t.address);
+    r.Get(pen, "port", "tracepen", &t.port);
+    r.Get(pen, "replay", "tracepen", &t.replay);
+    r.Get(pen, "calibration", "tracepen", &t.calibration);
+    r.Get(pen, "timeout", "tracepen", &t.timeout);
+    r.Get(pen, "poll_period", "tracepen", &t.poll_period);
+    r.Positive(t.timeout, "tracepen.timeout");
+    r.Positive(t.poll_period, "tracepen.poll_period");
+    if (t.source == "udp") {
+      if (!pen["port"]) r.Fail("tracepen.port", "missing (the UDP port the TracePen bridge sends to)");
+      if (t.port < 1 || t.port > 65535) r.Fail("tracepen.port", std::to_string(t.port) + " is not a UDP port (1-65535)");
+      if (t.address.empty()) r.Fail("tracepen.address", "is empty");
+    }
+    if (t.source == "replay" && t.replay.empty()) r.Fail("tracepen.replay", "missing (the pen recording, CSV or JSON lines)");
+    if (t.source != "none" && t.calibration.empty())
+      r.Fail("tracepen.calibration", "missing (the X_RP JSON of `tracepick calibrate tracepen`)");
+    resolve(&t.replay);
+    resolve(&t.calibration);
+  }
+  r.Get(root, "pick_config", "cell", &c.pick_config);
+  resolve(&c.pick_config);
   if (!c.plant.urdf_path.empty()) {
     const std::filesystem::path p = c.plant.urdf_path;
     if (p.is_relative()) c.plant.urdf_path = motion::FindModelFile(c.plant.urdf_path);
@@ -173,7 +211,11 @@ CellHardwareConfig LoadCellConfig(const std::string& path) {
   return ParseCellConfig(s.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
-std::unique_ptr<HardwarePlant> MakeHardwarePlant(const CellHardwareConfig& config) {
+std::unique_ptr<HardwarePlant> HardwareDrivers::MakePlant() const {
+  return std::make_unique<HardwarePlant>(options, robot, gripper, camera);
+}
+
+HardwareDrivers ConnectHardwareDrivers(const CellHardwareConfig& config) {
   auto secondary = std::make_shared<SecondaryInterface>(config.robot.host, config.secondary_port, config.robot.io_timeout);
   UrDriverConfig rc = config.robot;
   // The workspace box is checked on the jaw TCP (FK of the commanded joints).
@@ -195,7 +237,11 @@ std::unique_ptr<HardwarePlant> MakeHardwarePlant(const CellHardwareConfig& confi
   auto robot = std::make_shared<UrRobotDriver>(rc, secondary);
   robot->Connect();
   if (options.robot_cycles_itself) robot->RunInBackground();
-  return std::make_unique<HardwarePlant>(options, robot, gripper, camera);
+  return HardwareDrivers{options, robot, gripper, camera};
+}
+
+std::unique_ptr<HardwarePlant> MakeHardwarePlant(const CellHardwareConfig& config) {
+  return ConnectHardwareDrivers(config).MakePlant();
 }
 
 }  // namespace tracepick::hardware

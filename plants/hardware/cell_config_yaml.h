@@ -6,6 +6,7 @@
 
 #include "tracepick/plants/hardware/hardware_plant.h"
 #include "tracepick/plants/hardware/modbus_gripper.h"
+#include "tracepick/plants/hardware/tracepen_config.h"
 #include "tracepick/plants/hardware/ur_robot_driver.h"
 
 namespace tracepick::hardware {
@@ -20,12 +21,29 @@ struct CellHardwareConfig {
   std::string camera_type{"none"};                ///< none | replay | aravis
   std::string camera_replay;                      ///< replay: index YAML (relative to cell.yaml)
   std::string camera_aravis_id;                   ///< aravis: device id (empty: first)
+  TracePenConfig tracepen;                        ///< files resolved relative to cell.yaml
+  /// The pick diagram's settings (the `tracepick simulate` config format: policy, models,
+  /// sequencer, planner), resolved relative to cell.yaml; "" = the defaults.
+  std::string pick_config;
+};
+
+/// The connected drivers of a cell, shared by every HardwarePlant made from them (a run builds
+/// one pick diagram, and so one plant block, per cycle; the connections stay up).
+struct HardwareDrivers {
+  HardwarePlantOptions options;
+  std::shared_ptr<RobotInterface> robot;
+  std::shared_ptr<GripperInterface> gripper;       ///< null: no gripper
+  std::shared_ptr<DepthCameraInterface> camera;    ///< null: no camera
+  std::unique_ptr<HardwarePlant> MakePlant() const;
 };
 
 /// Parses a cell.yaml; throws std::invalid_argument naming the file, the key and the value.
 CellHardwareConfig LoadCellConfig(const std::string& path);
 CellHardwareConfig ParseCellConfig(const std::string& yaml_text, const std::string& source = "<string>",
                                    const std::string& base_dir = ".");
+
+/// Connects the drivers of `config` (as MakeHardwarePlant) without making a plant.
+HardwareDrivers ConnectHardwareDrivers(const CellHardwareConfig& config);
 
 /// Connects the drivers of `config` (robot: RTDE + secondary interface; gripper: Modbus;
 /// camera) and builds the plant; the robot cycles on its own thread when

@@ -28,6 +28,9 @@ class DepthCameraInterface {
   virtual ~DepthCameraInterface() = default;
   /// The next frame; throws on a device error.
   virtual DepthCapture Capture() = 0;
+  /// The intrinsics of every capture when known before the first (a recording, a configured
+  /// device), so a diagram can be built for them; nullopt: unknown.
+  virtual std::optional<perception::CameraIntrinsics> intrinsics() const { return std::nullopt; }
 };
 
 }  // namespace tracepick::hardware

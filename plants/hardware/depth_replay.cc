@@ -34,17 +34,22 @@ DepthReplaySource::DepthReplaySource(const std::string& index_path) : index_path
       Frame f;
       const std::filesystem::path p = need(frames[i], "depth", where).as<std::string>();
       f.depth_path = (p.is_absolute() ? p : dir / p).string();
-      const auto x = need(frames[i], "X_RC", where).as<std::vector<double>>();
-      if (x.size() != 7)
-        throw std::invalid_argument("depth replay " + index_path + ": " + where + " X_RC has " + std::to_string(x.size()) +
-                                    " numbers, expected 7 (x y z qw qx qy qz)");
-      Eigen::Quaterniond q(x[3], x[4], x[5], x[6]);
-      if (!(std::abs(q.norm() - 1.0) < 1e-3))
-        throw std::invalid_argument("depth replay " + index_path + ": " + where + " X_RC quaternion has norm " +
-                                    std::to_string(q.norm()) + ", expected 1");
-      f.X_RC = Eigen::Isometry3d::Identity();
-      f.X_RC.linear() = q.normalized().toRotationMatrix();
-      f.X_RC.translation() = Eigen::Vector3d(x[0], x[1], x[2]);
+      // No pose: a scene recorded without one, seen from wherever the camera is now (the plant
+      // fills X_RC in from FK, as for a live camera): dry runs on a real arm without a camera.
+      if (const YAML::Node pose = frames[i]["X_RC"]) {
+        const auto x = pose.as<std::vector<double>>();
+        if (x.size() != 7)
+          throw std::invalid_argument("depth replay " + index_path + ": " + where + " X_RC has " + std::to_string(x.size()) +
+                                      " numbers, expected 7 (x y z qw qx qy qz)");
+        Eigen::Quaterniond q(x[3], x[4], x[5], x[6]);
+        if (!(std::abs(q.norm() - 1.0) < 1e-3))
+          throw std::invalid_argument("depth replay " + index_path + ": " + where + " X_RC quaternion has norm " +
+                                      std::to_string(q.norm()) + ", expected 1");
+        Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
+        X_RC.linear() = q.normalized().toRotationMatrix();
+        X_RC.translation() = Eigen::Vector3d(x[0], x[1], x[2]);
+        f.X_RC = X_RC;
+      }
       frames_.push_back(f);
     }
   } catch (const YAML::Exception& e) {

@@ -32,7 +32,14 @@ HardwarePlant::HardwarePlant(HardwarePlantOptions options, std::shared_ptr<Robot
   v_cmd_port_ = DeclareVectorInputPort(names::kJointVelocityCommand, plants::kArmJointCount, systems::InputPortOptions{false})
                     .get_index();
   gripper_cmd_port_ = DeclareAbstractInputPort<plants::GripperCommand>(names::kGripperCommand).get_index();
-  measurement_ = DeclareAbstractState(HardwareMeasurement{});
+  // Where the arm is now, not q = 0: a planner reading joint_position at t0 must not plan from
+  // a pose the arm is not in.
+  HardwareMeasurement initial;
+  const RobotState rs = robot_->state();
+  initial.q = rs.q;
+  initial.qd = rs.qd;
+  initial.fault = robot_->fault();
+  measurement_ = DeclareAbstractState(initial);
   DeclarePeriodicUnrestrictedUpdateEvent(options_.control_period, 0.0, &HardwarePlant::Update);
 
   const std::vector<systems::DependencyTicket> state_only{abstract_state_ticket()};
@@ -106,6 +113,14 @@ EventStatus HardwarePlant::Update(const Context& context, systems::State* state)
   }
   m.fault = robot_->fault();
   return EventStatus::Succeeded();
+}
+
+void HardwarePlant::ReadRobotState(Context* context) const {
+  HardwareMeasurement& m = context->get_mutable_abstract_state<HardwareMeasurement>(measurement_);
+  const RobotState rs = robot_->state();
+  m.q = rs.q;
+  m.qd = rs.qd;
+  m.fault = robot_->fault();
 }
 
 void HardwarePlant::ResetFault(Context* context) const {

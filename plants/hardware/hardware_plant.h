@@ -67,6 +67,10 @@ class HardwarePlant final : public systems::LeafSystem {
   RobotInterface& robot() const { return *robot_; }
   /// Clears the latched fault in the drivers and in `context`'s state.
   void ResetFault(systems::Context* context) const;
+  /// Copies what the drivers measured last (q, qd, fault) into `context`'s state, so blocks that
+  /// read the plant before its first update (at t0, all updates are simultaneous) see where the
+  /// arm is, not q = 0. The default state is taken from the robot when the plant is made.
+  void ReadRobotState(systems::Context* context) const;
 
  private:
   systems::EventStatus Update(const systems::Context& context, systems::State* state) const;

@@ -11,9 +11,9 @@ namespace tracepick::hardware {
 
 namespace names = plants::port_names;
 
-PortRecorder::PortRecorder(const std::string& path, double period) : path_(path) {
+PortRecorder::PortRecorder(const std::string& path, double period, bool append) : path_(path) {
   if (!(period > 0)) throw std::invalid_argument("PortRecorder: period " + std::to_string(period) + " must be > 0");
-  out_ = std::make_unique<std::ofstream>(path);
+  out_ = std::make_unique<std::ofstream>(path, append ? std::ios::app : std::ios::trunc);
   if (!*out_) throw std::runtime_error("PortRecorder: cannot open '" + path + "' for writing");
   DeclareVectorInputPort(names::kJointPosition, plants::kArmJointCount);
   DeclareVectorInputPort(names::kJointVelocity, plants::kArmJointCount);

@@ -20,7 +20,8 @@ namespace tracepick::hardware {
 /// Throws std::runtime_error naming the path when it cannot be opened.
 class PortRecorder final : public systems::LeafSystem {
  public:
-  PortRecorder(const std::string& path, double period);
+  /// `append`: add to an existing log (a run's later cycles) instead of replacing it.
+  PortRecorder(const std::string& path, double period, bool append = false);
   const std::string& path() const { return path_; }
   /// Flushes the file (also done by the destructor).
   void Flush() const;

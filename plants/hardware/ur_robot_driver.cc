@@ -96,6 +96,15 @@ void UrRobotDriver::Command(const plants::ArmVector& q, const plants::ArmVector&
   if (fault_.active) return;  // no motion until Reset
   const double now = clock_();
   (void)qd;  // servoj takes positions only; the feed-forward is implied by the stream
+  // Differences are over controller cycles, not the client's clock: the robot takes one
+  // target per cycle whenever it arrived, so a client's scheduling jitter (a step 2.5 ms after
+  // the last, the next 1.5 ms after) is no acceleration of the arm. The targets sent since the
+  // last change are the cycles the robot had for it (at least one: this one), but at most two:
+  // one late client step is jitter, while after a longer silence the robot has been holding and
+  // takes the whole change in its next cycle (the command watchdog allows up to command_timeout
+  // of silence, which must not widen what a step may change).
+  const double dt =
+      config_.control_period * static_cast<double>(std::clamp<std::int64_t>(sent_cycles_ - change_cycle_, 1, 2));
   if (!has_command_) {
     // The first target is checked against where the arm is.
     if (auto v = FindLimitViolation(config_.limits, q, state_.q, state_.qd, config_.control_period)) {
@@ -104,17 +113,22 @@ void UrRobotDriver::Command(const plants::ArmVector& q, const plants::ArmVector&
     }
     v_target_ = (q - state_.q) / config_.control_period;
     q_target_ = q;
-    last_sent_time_ = now;
+    change_cycle_ = sent_cycles_;
     has_command_ = true;
   } else if (q != q_target_) {
-    const double dt = std::max(config_.control_period, now - last_sent_time_);
     if (auto v = FindLimitViolation(config_.limits, q, q_target_, v_target_, dt)) {
       LatchLocked("limits", "command refused: " + *v);
       return;
     }
     v_target_ = (q - q_target_) / dt;
     q_target_ = q;
-    last_sent_time_ = now;
+    change_cycle_ = sent_cycles_;
+  } else if (sent_cycles_ > change_cycle_) {
+    // The same target a cycle later: the reference is at rest. Without this, a move that starts
+    // after a hold would be differenced over the whole hold, with the velocity from before it,
+    // and its first (legal) acceleration step would look like a spike.
+    v_target_.setZero();
+    change_cycle_ = sent_cycles_;
   }
   last_command_time_ = now;
 }
@@ -176,6 +190,7 @@ void UrRobotDriver::CycleLocked() {
   try {
     rtde_->SendInputs(input_recipe_, values);
     q_sent_ = q_target_;
+    ++sent_cycles_;
   } catch (const std::exception& e) {
     LatchLocked("robot", e.what());
   }

@@ -85,7 +85,8 @@ class UrRobotDriver final : public RobotInterface {
   plants::ArmVector q_target_{plants::ArmVector::Zero()};
   plants::ArmVector v_target_{plants::ArmVector::Zero()};  // finite-difference velocity of targets
   plants::ArmVector q_sent_{plants::ArmVector::Zero()};
-  double last_sent_time_ = 0;
+  std::int64_t sent_cycles_ = 0;   // targets sent to the controller so far
+  std::int64_t change_cycle_ = 0;  // sent_cycles_ when the target last changed
   std::int32_t sequence_ = 0;
   int stops_sent_ = 0;
   double first_stop_time_ = -1;

@@ -27,3 +27,9 @@ target_link_libraries(simulate_report_test PRIVATE
   tracepick_cli_lib tracepick tracepick_testing GTest::gtest_main ${OpenCV_LIBS})
 target_compile_definitions(simulate_report_test PRIVATE TRACEPICK_CHROMIUM="${TRACEPICK_CHROMIUM}")
 gtest_discover_tests(simulate_report_test TEST_PREFIX "apps." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# `tracepick run`: one tiny bullet cycle and the option / config errors (hardware peers: tests/hardware).
+tracepick_add_test(run_cli_test run_cli_test.cc)
+target_link_libraries(run_cli_test PRIVATE nlohmann_json::nlohmann_json tracepick_cli_lib)
+target_compile_definitions(run_cli_test PRIVATE TRACEPICK_CLI="$<TARGET_FILE:tracepick_cli>")
+add_dependencies(run_cli_test tracepick_cli)

@@ -78,5 +78,14 @@ TEST_F(DepthReplayTest, BadIndexesNameTheFrameAndField) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(replay.Capture(), std::runtime_error, "is 6x4, the intrinsics say 8x4");
 }
 
+TEST_F(DepthReplayTest, AFrameWithoutAPoseLeavesItToThePlantAndTheIntrinsicsAreKnownUpFront) {
+  DepthReplaySource replay(Index("intrinsics: {width: 6, height: 4, fx: 5.0, fy: 5.0, cx: 2.5, cy: 1.5}\nframes:\n  - {depth: f0.png}\n"));
+  ASSERT_TRUE(replay.intrinsics().has_value());
+  EXPECT_EQ(replay.intrinsics()->width(), 6);
+  const DepthCapture c = replay.Capture();
+  EXPECT_FALSE(c.X_RC.has_value());  // the plant uses FK of the measured joints
+  EXPECT_FLOAT_EQ(c.depth.at(2, 1), 0.5f);
+}
+
 }  // namespace
 }  // namespace tracepick::hardware

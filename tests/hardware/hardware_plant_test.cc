@@ -102,6 +102,19 @@ TEST_F(HardwarePlantTest, HasThePlantPortContractPlusFault) {
   EXPECT_THROW(plant_->GetOutputPort(names::kCheatPartPoses), std::exception);  // sim only
 }
 
+TEST_F(HardwarePlantTest, StartsWhereTheArmIsAndReadRobotStateRefreshesIt) {
+  // Before any update (what a planner reads at t0): the measured joints, not zeros.
+  EXPECT_TRUE(systems::testing::OutputNear(*h_, names::kJointPosition, measured_));
+  ArmVector moved = measured_;
+  moved[0] += 0.1;
+  robot_.SendState(moved);
+  *robot_.time += kPeriod;
+  driver_->Cycle();
+  EXPECT_TRUE(systems::testing::OutputNear(*h_, names::kJointPosition, measured_));  // the context's copy
+  plant_->ReadRobotState(&h_->context());
+  EXPECT_TRUE(systems::testing::OutputNear(*h_, names::kJointPosition, moved));
+}
+
 TEST_F(HardwarePlantTest, StreamsCommandsAndReportsWhatWasMeasured) {
   ArmVector q = measured_;
   q[5] += 1e-5;
@@ -224,13 +237,16 @@ TEST(CellConfigTest, ParsesEverySection) {
 TEST(CellConfigTest, TheDocumentedExampleParses) {
   const CellHardwareConfig c = LoadCellConfig(std::string(TRACEPICK_HW_SOURCE_DIR) + "/cell.example.yaml");
   EXPECT_EQ(c.robot.host, "192.168.1.10");
-  EXPECT_TRUE(c.plant.robot_cycles_itself);
+  EXPECT_FALSE(c.plant.robot_cycles_itself);  // what tracepick run needs
   EXPECT_EQ(c.joint_limits, "thesis_table_4_1");
   ASSERT_TRUE(c.gripper.has_value());
   EXPECT_EQ(c.gripper->map.goal_sequence, 8);
   EXPECT_EQ(c.robot.script.double_register_base, 24);
   EXPECT_EQ(c.robot.script.sequence_register, 24);
   EXPECT_EQ(c.camera_replay, std::string(TRACEPICK_HW_SOURCE_DIR) + "/recordings/bin1/frames.yaml");
+  EXPECT_EQ(c.tracepen.source, "udp");
+  EXPECT_EQ(c.tracepen.port, 5005);
+  EXPECT_EQ(c.tracepen.calibration, std::string(TRACEPICK_HW_SOURCE_DIR) + "/pen_calibration.json");
 }
 
 TEST(CellConfigTest, MistakesNameTheKey) {

@@ -11,73 +11,13 @@
 #include <mutex>
 #include <thread>
 
+#include "modbus_test_server.h"
 #include "tracepick/systems/framework/testing/expect_throws.h"
 
 namespace tracepick::hardware {
 namespace {
 
-/// A real Modbus TCP server (libmodbus) on 127.0.0.1 with an ephemeral port, in a thread.
-class ModbusTestServer {
- public:
-  ModbusTestServer() {
-    ctx_ = modbus_new_tcp("127.0.0.1", 0);
-    mapping_ = modbus_mapping_new(0, 0, 200, 200);
-    listen_fd_ = modbus_tcp_listen(ctx_, 1);
-    sockaddr_in a{};
-    socklen_t len = sizeof a;
-    getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
-    port_ = ntohs(a.sin_port);
-    thread_ = std::thread([this] { Run(); });
-  }
-  ~ModbusTestServer() {
-    stop_ = true;
-    thread_.join();
-    close(listen_fd_);
-    modbus_mapping_free(mapping_);
-    modbus_free(ctx_);
-  }
-  int port() const { return port_; }
-  std::atomic<bool> respond{true};
-  std::uint16_t holding(int a) {
-    std::lock_guard<std::mutex> l(mutex_);
-    return mapping_->tab_registers[a];
-  }
-  void SetInput(int a, std::uint16_t v) {
-    std::lock_guard<std::mutex> l(mutex_);
-    mapping_->tab_input_registers[a] = v;
-  }
-  int writes() { return writes_; }
-
- private:
-  void Run() {
-    pollfd p{listen_fd_, POLLIN, 0};
-    while (!stop_ && poll(&p, 1, 20) <= 0) {
-    }
-    if (stop_) return;
-    int fd = listen_fd_;
-    if (modbus_tcp_accept(ctx_, &fd) < 0) return;
-    std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
-    while (!stop_) {
-      pollfd c{modbus_get_socket(ctx_), POLLIN, 0};
-      if (poll(&c, 1, 20) <= 0) continue;
-      const int n = modbus_receive(ctx_, query);
-      if (n < 0) break;  // client gone
-      if (n == 0 || !respond) continue;
-      if (query[7] == 0x06 || query[7] == 0x10) ++writes_;  // function code after the MBAP header
-      std::lock_guard<std::mutex> l(mutex_);
-      modbus_reply(ctx_, query, n, mapping_);
-    }
-    close(modbus_get_socket(ctx_));
-  }
-  modbus_t* ctx_;
-  modbus_mapping_t* mapping_;
-  int listen_fd_ = -1;
-  int port_ = 0;
-  std::mutex mutex_;
-  std::atomic<bool> stop_{false};
-  std::atomic<int> writes_{0};
-  std::thread thread_;
-};
+using testing::ModbusTestServer;
 
 ModbusGripperConfig Config(int port) {
   ModbusGripperConfig c;

@@ -50,6 +50,33 @@ TEST(PortRecorderTest, WritesOneJsonLinePerPublish) {
   EXPECT_EQ(lines[0]["fault"]["source"], "watchdog");
 }
 
+TEST(PortRecorderTest, AppendKeepsWhatAnEarlierRecorderWrote) {
+  // A run records each cycle with a new recorder (a new diagram): one log for the whole run.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("tracepick_record_append_" + std::to_string(getpid()) + ".jsonl")).string();
+  auto record = [&](bool append, double t) {
+    PortRecorder recorder(path, 0.01, append);
+    systems::testing::PortHarness h(recorder);
+    h.Fix("joint_position", Eigen::VectorXd(Eigen::VectorXd::Zero(6)))
+        .Fix("joint_velocity", Eigen::VectorXd(Eigen::VectorXd::Zero(6)));
+    h.Fix("X_R_tcp", Eigen::Isometry3d::Identity()).Fix("gripper_state", plants::GripperState{}).Fix("fault", HardwareFault{});
+    h.SetTime(t);
+    ASSERT_TRUE(h.Publish().succeeded());
+  };
+  auto times = [&] {
+    std::vector<double> out;
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line)["t"].get<double>());
+    return out;
+  };
+  record(false, 0.01);
+  record(true, 0.02);
+  EXPECT_EQ(times(), (std::vector<double>{0.01, 0.02}));
+  record(false, 0.03);  // the default replaces the log
+  EXPECT_EQ(times(), (std::vector<double>{0.03}));
+  std::filesystem::remove(path);
+}
+
 TEST(PortRecorderTest, UnwritablePathIsAClearError) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(PortRecorder("/nonexistent-dir/x.jsonl", 0.1), std::runtime_error,
                                   "cannot open '/nonexistent-dir/x.jsonl'");

@@ -164,6 +164,18 @@ std::vector<std::vector<RtdeValue>> RtdeTestServer::WaitForInputs(std::size_t co
   return inputs_;
 }
 
+std::size_t RtdeTestServer::input_count() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return inputs_.size();
+}
+
+std::vector<RtdeValue> RtdeTestServer::WaitForInputCount(std::size_t count, double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return inputs_.size() >= count; });
+  if (inputs_.size() < count || inputs_.empty()) return {};
+  return inputs_.back();
+}
+
 std::vector<std::vector<RtdeValue>> RtdeTestServer::WaitForInput(
     const std::function<bool(const std::vector<RtdeValue>&)>& match, double timeout_s) {
   std::unique_lock<std::mutex> lock(mutex_);

@@ -53,6 +53,10 @@ class RtdeTestServer {
   /// WaitForInput of the driver's stop request (sequence register, field 6, = -1).
   std::vector<std::vector<RtdeValue>> WaitForStopRequest(double timeout_s = 5.0);
   std::vector<std::vector<RtdeValue>> inputs();
+  std::size_t input_count();
+  /// The newest input package once at least `count` arrived (empty on timeout): cheap per
+  /// control step, unlike inputs(), which copies them all.
+  std::vector<RtdeValue> WaitForInputCount(std::size_t count, double timeout_s = 5.0);
   std::vector<RtdeTextMessage> texts();
   std::vector<std::uint8_t> requests();  ///< package types received, in order
   RtdeRecipe output_recipe();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tracepick/systems/framework/testing/expect_throws.h"
 #include "ur_test_robot.h"
 
@@ -184,6 +186,10 @@ TEST_F(UrRobotDriverTest, VelocityAccelerationAndWorkspaceLimits) {
     UrTestRobot robot;
     UrDriverConfig config = robot.Config();
     config.limits.workspace_min = Eigen::Vector3d(-1, -1, 0.05);
+    // Only the box here: the jump below comes with no controller cycle in between, so it is one
+    // cycle's step for the robot (far beyond any velocity limit).
+    config.limits.v_max = ArmVector::Constant(INFINITY);
+    config.limits.a_max = ArmVector::Constant(INFINITY);
     config.limits.tool_position = [](const ArmVector& q) { return Eigen::Vector3d(0.5, 0, 0.3 - q[1]); };
     auto driver = robot.ConnectDriver(config);
     ArmVector q = ArmVector::Zero();
@@ -191,11 +197,69 @@ TEST_F(UrRobotDriverTest, VelocityAccelerationAndWorkspaceLimits) {
     driver->Command(q, ArmVector::Zero());
     EXPECT_FALSE(driver->fault().active);
     *robot.time += 0.1;
-    q[1] = 0.3;  // 3 rad/s over 0.1 s: within v/a, but the tool leaves the box
+    q[1] = 0.3;  // the tool leaves the box
     driver->Command(q, ArmVector::Zero());
     EXPECT_NE(driver->fault().message.find("tool position z = 0 m is outside the workspace box [0.05"), std::string::npos)
         << driver->fault().message;
   }
+}
+
+TEST_F(UrRobotDriverTest, AMoveStartingAfterAHoldIsDifferencedFromRest) {
+  // The pick diagram holds the arm, then starts a move at the acceleration limit: legal, and
+  // it must not look like a spike because the hold's periods were skipped in the difference.
+  UrDriverConfig config = robot_.Config();
+  config.limits.a_max = ArmVector::Constant(5.0);
+  Connect(config);
+  ArmVector q = ArmVector::Zero();
+  for (int k = 0; k < 3; ++k) Step(q);
+  for (int k = 1; k <= 5; ++k) {
+    q[0] = 0.5 * 5.0 * std::pow(k * kPeriod, 2);
+    Step(q);
+    ASSERT_FALSE(driver_->fault().active) << "step " << k << ": " << driver_->fault().message;
+  }
+  // Still checked: twice the limit from rest after another hold is refused.
+  for (int k = 0; k < 3; ++k) Step(q);
+  q[0] += 0.5 * 10.0 * kPeriod * kPeriod * 2.5;
+  Step(q);
+  EXPECT_NE(driver_->fault().message.find("joint 0 acceleration"), std::string::npos) << driver_->fault().message;
+}
+
+TEST_F(UrRobotDriverTest, ASilenceDoesNotWidenWhatTheNextTargetMayChange) {
+  // Cycles without a command (shorter than the command watchdog) leave the robot holding the
+  // target: the next change happens in one cycle, so a jump 10 cycles' worth of the velocity
+  // limit is refused, not spread over the silent cycles.
+  UrDriverConfig config = robot_.Config();
+  config.limits.v_max = ArmVector::Constant(1.0);
+  config.command_timeout = 1.0;
+  Connect(config);
+  ArmVector q = ArmVector::Zero();
+  for (int k = 0; k < 3; ++k) Step(q);
+  for (int k = 0; k < 10; ++k) Step(std::nullopt);
+  ASSERT_FALSE(driver_->fault().active) << driver_->fault().message;
+  q[1] = 10.0 * 1.0 * kPeriod;
+  Step(q);
+  EXPECT_TRUE(driver_->fault().active);
+  EXPECT_NE(driver_->fault().message.find("joint 1 velocity"), std::string::npos) << driver_->fault().message;
+}
+
+TEST_F(UrRobotDriverTest, TheClientsClockJitterIsNoAcceleration) {
+  // A move at 4 rad/s^2 (limit 5), one target per controller cycle, with the client's steps
+  // alternating 1 ms and 3 ms apart (a loaded machine): the robot still gets one target per
+  // 2 ms cycle, so this is 4 rad/s^2 for it, not the spikes a wall-clock difference would see.
+  UrDriverConfig config = robot_.Config();
+  config.limits.a_max = ArmVector::Constant(5.0);
+  Connect(config);
+  ArmVector q = ArmVector::Zero();
+  Step(q);
+  for (int k = 1; k <= 30; ++k) {
+    robot_.SendState(measured_);
+    *robot_.time += k % 2 ? 0.001 : 0.003;
+    q[2] = 0.5 * 4.0 * std::pow(k * kPeriod, 2);
+    driver_->Command(q, ArmVector::Zero());
+    driver_->Cycle();
+    ASSERT_FALSE(driver_->fault().active) << "step " << k << ": " << driver_->fault().message;
+  }
+  EXPECT_EQ(robot_.rtde.WaitForInputCount(1 + 31).size(), 7u);  // every target reached the controller
 }
 
 TEST_F(UrRobotDriverTest, ProtectiveStopOfTheRobotLatchesAFault) {

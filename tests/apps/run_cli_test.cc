@@ -1,0 +1,139 @@
+// End-to-end tests of `tracepick run` (build/apps/tracepick): the bullet plant for one tiny
+// cycle, and the option and config errors that must come before anything connects or moves.
+// The hardware plant itself runs against loopback peers in tests/hardware/pick_diagram_on_hardware_test.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tracepick/apps/tracepick/run_command.h"
+#include "tracepick/systems/framework/testing/expect_throws.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+struct Outcome {
+  int exit_code{-1};
+  std::string out, err;
+};
+
+std::string Quote(const std::string& s) {
+  std::string quoted = "'";
+  for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class RunCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / ("tracepick_run_cli_" +
+                                             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                             "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  Outcome Tracepick(const std::vector<std::string>& args) const {
+    std::string command = Quote(TRACEPICK_CLI);
+    for (const std::string& arg : args) command += " " + Quote(arg);
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    command += " >" + Quote(out.string()) + " 2>" + Quote(err.string());
+    const int status = std::system(command.c_str());
+    Outcome run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = ReadFile(out);
+    run.err = ReadFile(err);
+    return run;
+  }
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunCliTest, HelpNamesEveryOption) {
+  const Outcome run = Tracepick({"run", "--help"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  for (const char* word : {"--plant", "--config", "--policy", "--cycles", "--duration", "--record", "--out"})
+    EXPECT_NE(run.out.find(word), std::string::npos) << word << " missing from:\n" << run.out;
+}
+
+TEST_F(RunCliTest, OneBulletCycleWritesItsRecord) {
+  const fs::path out = dir_ / "run";
+  const Outcome run = Tracepick({"run", "--plant", "bullet", "--cycles", "1", "--policy", "pen", "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("cycle 1: "), std::string::npos) << run.out;
+  std::ifstream in(out / "trials.jsonl");
+  std::vector<Json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(Json::parse(line));
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]["trial"], 0);
+  EXPECT_EQ(lines[0]["policy"], "pen");
+  EXPECT_GT(lines[0]["cycle_time_s"].get<double>(), 0.0);
+  const Json summary = Json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary["trials"], 1);
+}
+
+TEST_F(RunCliTest, BadOptionsAreUsageErrors) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", "--plant", "moon"}, {"run", "--cycles", "0"}}) {
+    const Outcome run = Tracepick(args);
+    EXPECT_EQ(run.exit_code, 2) << args[1] << " " << args[2] << ": " << run.err;
+  }
+}
+
+// In process (RunRun throws what main prints after "tracepick run: error: ", exit status 1):
+// fast, and the messages are pinned exactly.
+TEST_F(RunCliTest, ConfigMistakesFailBeforeAnythingConnects) {
+  std::ostringstream out, err;
+  auto run = [&](const std::string& plant, const std::string& config, const std::string& record = "") {
+    tracepick::apps::RunOptions o;
+    o.plant = plant;
+    o.config = config;
+    o.record = record;
+    return tracepick::apps::RunRun(o, out, err);
+  };
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", ""), std::invalid_argument, "--config: --plant hardware needs the cell's cell.yaml");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", (dir_ / "nope.yaml").string()), std::invalid_argument,
+                                  "nope.yaml: cannot open the cell config");
+  // 192.0.2.1 is TEST-NET-1 (never routed): a connection attempt would hang until its timeout,
+  // so these errors coming at once show nothing was tried.
+  const std::string no_pen = Write("no_pen.yaml", "robot: {host: 192.0.2.1}\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", no_pen), std::invalid_argument,
+                                  "no_pen.yaml: tracepen: missing (tracepick run needs a pen source");
+  const std::string typo =
+      Write("typo.yaml", "robot: {host: 192.0.2.1}\ntracepen: {source: replay, replay: p.csv, calibraton: c.json}\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", typo), std::invalid_argument, "typo.yaml: tracepen.calibraton: unknown key");
+  const std::string no_files =
+      Write("no_files.yaml", "robot: {host: 192.0.2.1}\ntracepen: {source: replay, replay: p.csv, calibration: c.json}\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", no_files), std::runtime_error, (dir_ / "c.json").string());  // next to cell.yaml
+  const std::string bad_pick = Write("bad_pick.yaml", "robot: {host: 192.0.2.1}\npick_config: pick.yaml\n");
+  Write("pick.yaml", "sequencer: {view_hight: 0.4}\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", bad_pick), std::invalid_argument, "view_hight");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(run("bullet", "", (dir_ / "ports.jsonl").string()), std::invalid_argument,
+                                  "--record: only with --plant hardware");
+  EXPECT_EQ(out.str(), "");  // no cycle ran
+}
+
+}  // namespace

@@ -9,7 +9,8 @@ add_library(tracepick_diagrams
   pick_metrics.cc
   pick_setup.cc
   pick_simulation.cc
-  pick_simulation_config.cc)
+  pick_simulation_config.cc
+  pick_trial_record.cc)
 add_library(tracepick::diagrams ALIAS tracepick_diagrams)
 target_link_libraries(tracepick_diagrams
   PUBLIC tracepick tracepick_bullet tracepick_fcn

@@ -183,17 +183,7 @@ PickTrialRecord PickSimulation::RunTrial(const systems::TrialInfo& info, PickTri
       }
     }
     record.picked_part_id = placed != 0 ? placed : outcome.attached_part_id;
-    record.cycle_time_s = (outcome.done ? outcome.end_time : end.get_time()) - outcome.start_time;
-    record.attempts = outcome.attempts;
-    record.phases = outcome.phases;
-    if (outcome.plan) {
-      record.gripper = outcome.plan->GripperName();
-      record.quality = outcome.plan->quality;
-      record.predicted_point_R = outcome.plan->p_RS;
-      record.predicted_pixel = Eigen::Vector2d(outcome.plan->u, outcome.plan->v);
-    }
-    record.pen_pixel = outcome.pen_pixel;
-    record.true_point_R = outcome.grip_point_R;
+    CopyOutcome(outcome, end.get_time(), &record);
     if (!outcome.done) {
       record.success = false;
       record.cause = "timeout";

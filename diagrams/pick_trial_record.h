@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "tracepick/systems/pick/pick_outcome.h"
+
 namespace tracepick::diagrams {
 
 /// What one simulated pick trial produced: one line of `tracepick simulate`'s trials.jsonl.
@@ -37,5 +39,11 @@ struct PickTrialRecord {
   /// Relative path (from the output folder) of the trial's annotated depth image, "" if none.
   std::string image;
 };
+
+/// Copies what the sequencer's outcome says into `record`, for any plant: cycle time (to `now`
+/// while the cycle runs), attempts, phases (the running one included), the chosen plan's gripper,
+/// quality, point and pixel, the pen pixel and the grip point. Success, cause, the parts and
+/// the pen point are the caller's (a simulation judges them from the ground truth).
+void CopyOutcome(const pick::PickOutcome& outcome, double now, PickTrialRecord* record);
 
 }  // namespace tracepick::diagrams

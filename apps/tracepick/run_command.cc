@@ -74,19 +74,8 @@ diagrams::PickTrialRecord RecordOf(std::int64_t cycle, const std::string& policy
   r.success = outcome.done && outcome.success;
   r.cause = pick::PickCauseName(outcome.cause);
   r.message = outcome.message;
-  r.cycle_time_s = (outcome.done ? outcome.end_time : now) - outcome.start_time;
-  r.attempts = outcome.attempts;
-  r.phases = outcome.phases;
-  if (!outcome.done) r.phases.emplace_back(pick::PickPhaseName(outcome.phase), now - outcome.start_time);
-  if (outcome.plan) {
-    r.gripper = outcome.plan->GripperName();
-    r.quality = outcome.plan->quality;
-    r.predicted_point_R = outcome.plan->p_RS;
-    r.predicted_pixel = Eigen::Vector2d(outcome.plan->u, outcome.plan->v);
-  }
+  diagrams::CopyOutcome(outcome, now, &r);
   r.pen_point_R = outcome.pen_point_R;
-  r.pen_pixel = outcome.pen_pixel;
-  r.true_point_R = outcome.grip_point_R;
   r.picked_part_id = outcome.attached_part_id;
   return r;
 }

@@ -2,6 +2,9 @@
 
 #include <arv.h>
 
+#include <algorithm>
+#include <chrono>
+
 namespace tracepick::hardware {
 namespace {
 
@@ -11,6 +14,20 @@ std::string TakeError(GError* e) {
   std::string m = e ? e->message : "unknown error";
   if (e) g_error_free(e);
   return m;
+}
+
+const char* BufferStatusName(ArvBufferStatus status) {
+  switch (status) {
+    case ARV_BUFFER_STATUS_SUCCESS: return "success";
+    case ARV_BUFFER_STATUS_CLEARED: return "cleared";
+    case ARV_BUFFER_STATUS_TIMEOUT: return "timeout";
+    case ARV_BUFFER_STATUS_MISSING_PACKETS: return "missing packets";
+    case ARV_BUFFER_STATUS_WRONG_PACKET_ID: return "wrong packet id";
+    case ARV_BUFFER_STATUS_SIZE_MISMATCH: return "size mismatch";
+    case ARV_BUFFER_STATUS_FILLING: return "filling";
+    case ARV_BUFFER_STATUS_ABORTED: return "aborted";
+    default: return "unknown";
+  }
 }
 
 }  // namespace
@@ -36,15 +53,30 @@ std::string AravisCamera::model_name() const {
 }
 
 perception::ColorImage AravisCamera::Grab() {
-  GError* error = nullptr;
-  ArvBuffer* buffer = arv_camera_acquisition(Cam(camera_), static_cast<guint64>(timeout_s_ * 1e6), &error);
-  if (!buffer) throw CameraError("Aravis camera '" + device_ + "': acquisition failed: " + TakeError(error));
   struct Unref {
     ArvBuffer* b;
-    ~Unref() { g_object_unref(b); }
-  } guard{buffer};
-  if (arv_buffer_get_status(buffer) != ARV_BUFFER_STATUS_SUCCESS)
-    throw CameraError("Aravis camera '" + device_ + "': buffer status " + std::to_string(arv_buffer_get_status(buffer)));
+    ~Unref() {
+      if (b) g_object_unref(b);
+    }
+  };
+  // A GigE Vision frame can arrive incomplete (lost packets, a stream cleared under load): take
+  // the next one, until the timeout.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s_);
+  ArvBuffer* buffer = nullptr;
+  for (;;) {
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    GError* error = nullptr;
+    buffer = arv_camera_acquisition(Cam(camera_), static_cast<guint64>(std::max(left, 0.01) * 1e6), &error);
+    if (!buffer) throw CameraError("Aravis camera '" + device_ + "': acquisition failed: " + TakeError(error));
+    const ArvBufferStatus status = arv_buffer_get_status(buffer);
+    if (status == ARV_BUFFER_STATUS_SUCCESS) break;
+    g_object_unref(buffer);
+    if (std::chrono::steady_clock::now() >= deadline) {
+      throw CameraError("Aravis camera '" + device_ + "': no complete frame within " + std::to_string(timeout_s_) +
+                        " s (last buffer status " + BufferStatusName(status) + ")");
+    }
+  }
+  Unref guard{buffer};
   const int w = arv_buffer_get_image_width(buffer);
   const int h = arv_buffer_get_image_height(buffer);
   const ArvPixelFormat format = arv_buffer_get_image_pixel_format(buffer);

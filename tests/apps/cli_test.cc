@@ -1,7 +1,6 @@
 // End-to-end tests of build/apps/tracepick: run it as a user would and check exit codes,
 // messages and the files it writes.
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,59 +14,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-struct Outcome {
-  int exit_code{-1};
-  std::string out, err;
-};
+using Outcome = tracepick::testing::CliOutcome;
+using tracepick::testing::ReadWholeFile;
 
-std::string Quote(const std::string& s) {
-  std::string quoted = "'";
-  for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / ("tracepick_cli_test_" + std::string(info->name()) + "_" +
-                                             std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  /// Runs `tracepick args...` (with `env` prepended, e.g. "PATH=/nonexistent").
-  Outcome Tracepick(const std::vector<std::string>& args, const std::string& env = "") const {
-    std::string command = env.empty() ? "" : env + " ";
-    command += Quote(TRACEPICK_CLI);
-    for (const std::string& arg : args) command += " " + Quote(arg);
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    command += " >" + Quote(out.string()) + " 2>" + Quote(err.string());
-    const int status = std::system(command.c_str());
-    Outcome run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = ReadFile(out);
-    run.err = ReadFile(err);
-    return run;
-  }
-
-  fs::path dir_;
-};
+class CliTest : public tracepick::testing::CliFixture {};
 
 TEST_F(CliTest, HelpExitsZeroAndListsTheSubcommands) {
   const Outcome run = Tracepick({"--help"});
@@ -143,7 +100,7 @@ TEST_F(CliTest, DemoWritesItsFiles) {
   EXPECT_NE(run.out.find("overshoot"), std::string::npos);
   EXPECT_NE(run.err.find("8/8 100.0%"), std::string::npos) << "progress on stderr:\n" << run.err;
 
-  const Json summary = Json::parse(ReadFile(out / "summary.json"));
+  const Json summary = Json::parse(ReadWholeFile(out / "summary.json"));
   EXPECT_EQ(summary.at("trials").get<int>(), 8);
   EXPECT_EQ(summary.at("threads").get<int>(), 2);
   EXPECT_EQ(summary.at("seed").get<std::uint64_t>(), 0u);
@@ -158,7 +115,7 @@ TEST_F(CliTest, DemoWritesItsFiles) {
   EXPECT_TRUE(summary.at("settling_time_mean_s").is_number());
   EXPECT_TRUE(summary.at("settling_time_p95_s").is_number());
 
-  std::istringstream lines(ReadFile(out / "trials.jsonl"));
+  std::istringstream lines(ReadWholeFile(out / "trials.jsonl"));
   std::string line;
   int index = 0, line_successes = 0;
   while (std::getline(lines, line)) {
@@ -173,10 +130,10 @@ TEST_F(CliTest, DemoWritesItsFiles) {
   EXPECT_EQ(index, 8);
   EXPECT_EQ(line_successes, successes);
 
-  const std::string csv = ReadFile(out / "log.csv");
+  const std::string csv = ReadWholeFile(out / "log.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "time,setpoint,position,velocity,command");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1001);  // header + 1 s at 1 kHz, both ends
-  EXPECT_NE(ReadFile(out / "diagram.dot").find("digraph"), std::string::npos);
+  EXPECT_NE(ReadWholeFile(out / "diagram.dot").find("digraph"), std::string::npos);
 }
 
 TEST_F(CliTest, DemoResultsDoNotDependOnTheThreadCount) {
@@ -186,12 +143,12 @@ TEST_F(CliTest, DemoResultsDoNotDependOnTheThreadCount) {
     const fs::path out = dir_ / (std::string("t") + threads);
     const Outcome run = Tracepick({"demo", "--trials", "24", "--seed", "7", "--threads", threads, "--out", out.string()});
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    Json summary = Json::parse(ReadFile(out / "summary.json"));
+    Json summary = Json::parse(ReadWholeFile(out / "summary.json"));
     EXPECT_EQ(summary.at("threads").get<int>(), std::stoi(threads));
     summary.erase("threads");
     summaries.push_back(summary);
-    trials.push_back(ReadFile(out / "trials.jsonl"));
-    logs.push_back(ReadFile(out / "log.csv"));
+    trials.push_back(ReadWholeFile(out / "trials.jsonl"));
+    logs.push_back(ReadWholeFile(out / "log.csv"));
   }
   for (size_t i = 1; i < summaries.size(); ++i) {
     EXPECT_EQ(summaries[i], summaries[0]) << summaries[i].dump(2) << "\nvs\n" << summaries[0].dump(2);
@@ -210,8 +167,8 @@ TEST_F(CliTest, DatasetToyWritesTheThesisLayoutDeterministically) {
     EXPECT_TRUE(fs::exists(dir_ / "a" / part / "rec_00" / "Depth" / "0000_depth.png")) << part;
   }
   ASSERT_EQ(Tracepick({"dataset", "toy", "--out", (dir_ / "b").string(), "--frames-per-part", "2"}).exit_code, 0);
-  EXPECT_EQ(ReadFile(dir_ / "a" / "box" / "rec_00" / "Depth" / "0001_depth.png"),
-            ReadFile(dir_ / "b" / "box" / "rec_00" / "Depth" / "0001_depth.png"));
+  EXPECT_EQ(ReadWholeFile(dir_ / "a" / "box" / "rec_00" / "Depth" / "0001_depth.png"),
+            ReadWholeFile(dir_ / "b" / "box" / "rec_00" / "Depth" / "0001_depth.png"));
   EXPECT_EQ(Tracepick({"dataset", "toy", "--out", (dir_ / "c").string(), "--holes", "2"}).exit_code, 2);
   EXPECT_EQ(Tracepick({"dataset", "toy"}).exit_code, 2);  // --out is required
 }
@@ -232,7 +189,7 @@ TEST_F(CliTest, CalibrateTracepenRecoversAKnownTransform) {
     const Outcome run = Tracepick({"calibrate", "tracepen", "--pairs", (dir_ / "pairs.csv").string(), "--method",
                                    method, "--out", out.string()});
     ASSERT_EQ(run.exit_code, 0) << method << ": " << run.err;
-    const Json json = Json::parse(ReadFile(out));
+    const Json json = Json::parse(ReadWholeFile(out));
     EXPECT_EQ(json["method"], method);
     EXPECT_LT(json["rms_m"].get<double>(), 1e-6) << method;
     EXPECT_EQ(json["residuals_m"].size(), 5u) << method;
@@ -254,7 +211,7 @@ TEST_F(CliTest, CalibrateTracepenRecoversAKnownTransform) {
 TEST_F(CliTest, DiagramDrawsThePickDiagram) {
   const Outcome dot = Tracepick({"diagram", "--out", (dir_ / "pick.dot").string()});
   ASSERT_EQ(dot.exit_code, 0) << dot.err;
-  const std::string text = ReadFile(dir_ / "pick.dot");
+  const std::string text = ReadWholeFile(dir_ / "pick.dot");
   for (const char* block : {"plant", "pen", "proposer", "grasp_planner", "sequencer", "trajectory", "roi", "camera_faults"}) {
     EXPECT_NE(text.find(block), std::string::npos) << block;
   }
@@ -263,13 +220,13 @@ TEST_F(CliTest, DiagramDrawsThePickDiagram) {
 TEST_F(CliTest, DiagramWritesDotAndSvg) {
   const Outcome dot = Tracepick({"diagram", "--servo", "--out", (dir_ / "sub" / "servo.dot").string()});
   ASSERT_EQ(dot.exit_code, 0) << dot.err;
-  const std::string text = ReadFile(dir_ / "sub" / "servo.dot");
+  const std::string text = ReadWholeFile(dir_ / "sub" / "servo.dot");
   EXPECT_EQ(text.rfind("digraph", 0), 0u);
   EXPECT_NE(text.find("MassSpringDamperPlant"), std::string::npos);
   if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "Graphviz 'dot' is not installed";
   const Outcome svg = Tracepick({"diagram", "--servo", "--out", (dir_ / "servo.svg").string()});
   ASSERT_EQ(svg.exit_code, 0) << svg.err;
-  EXPECT_NE(ReadFile(dir_ / "servo.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(ReadWholeFile(dir_ / "servo.svg").find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / ("servo.svg." + std::to_string(::getpid()) + ".dot")));
   for (const auto& entry : fs::directory_iterator(dir_)) {
     EXPECT_NE(entry.path().extension(), ".dot") << "left a temporary file: " << entry.path();
@@ -315,7 +272,7 @@ TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
   const Outcome run = Tracepick({"simulate", "--config", TinyConfig().string(), "--trials", "2", "--threads", "2",
                                  "--seed", "5", "--out", out, "--images", "1"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto trials = Lines(ReadFile(fs::path(out) / "trials.jsonl"));
+  const auto trials = Lines(ReadWholeFile(fs::path(out) / "trials.jsonl"));
   ASSERT_EQ(trials.size(), 2u);
   for (const auto& t : trials) {
     for (const char* key : {"trial", "seed", "part", "gripper", "success", "cause", "cycle_time_s", "predicted_point",
@@ -325,7 +282,7 @@ TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
     EXPECT_EQ(t["success"].get<bool>(), t["cause"] == "ok") << t.dump();
     EXPECT_GT(t["cycle_time_s"].get<double>(), 0.0);
   }
-  const auto summary = nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"));
+  const auto summary = nlohmann::json::parse(ReadWholeFile(fs::path(out) / "summary.json"));
   EXPECT_EQ(summary["trials"], 2);
   EXPECT_EQ(summary["policy"], "pen");
   EXPECT_EQ(summary["seed"], 5);
@@ -333,7 +290,7 @@ TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
                           "per_part", "failures", "grippers", "version"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
-  const std::string html = ReadFile(fs::path(out) / "report.html");
+  const std::string html = ReadWholeFile(fs::path(out) / "report.html");
   EXPECT_NE(html.find("<html"), std::string::npos);
   EXPECT_NE(run.err.find("success"), std::string::npos) << run.err;  // the progress line
 
@@ -342,7 +299,7 @@ TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
                                    "--out", out});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.err.find("resuming"), std::string::npos) << again.err;
-  EXPECT_EQ(Lines(ReadFile(fs::path(out) / "trials.jsonl")).size(), 2u);
+  EXPECT_EQ(Lines(ReadWholeFile(fs::path(out) / "trials.jsonl")).size(), 2u);
 
   // --trial 1 alone gives the same record (one thread, no run around it).
   const Outcome replay = Tracepick({"simulate", "--config", TinyConfig().string(), "--seed", "5", "--trial", "1"});

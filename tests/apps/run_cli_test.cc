@@ -2,9 +2,6 @@
 // cycle, and the option and config errors that must come before anything connects or moves.
 // The hardware plant itself runs against loopback peers in tests/hardware/pick_diagram_on_hardware_test.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.h"
 #include "tracepick/apps/tracepick/run_command.h"
 #include "tracepick/systems/framework/testing/expect_throws.h"
 
@@ -23,54 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-struct Outcome {
-  int exit_code{-1};
-  std::string out, err;
-};
+using Outcome = tracepick::testing::CliOutcome;
+using tracepick::testing::ReadWholeFile;
 
-std::string Quote(const std::string& s) {
-  std::string quoted = "'";
-  for (char c : s) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class RunCliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("tracepick_run_cli_" +
-                                             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                             "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  Outcome Tracepick(const std::vector<std::string>& args) const {
-    std::string command = Quote(TRACEPICK_CLI);
-    for (const std::string& arg : args) command += " " + Quote(arg);
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    command += " >" + Quote(out.string()) + " 2>" + Quote(err.string());
-    const int status = std::system(command.c_str());
-    Outcome run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = ReadFile(out);
-    run.err = ReadFile(err);
-    return run;
-  }
-  std::string Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
-};
+class RunCliTest : public tracepick::testing::CliFixture {};
 
 TEST_F(RunCliTest, HelpNamesEveryOption) {
   const Outcome run = Tracepick({"run", "--help"});
@@ -91,7 +45,7 @@ TEST_F(RunCliTest, OneBulletCycleWritesItsRecord) {
   EXPECT_EQ(lines[0]["trial"], 0);
   EXPECT_EQ(lines[0]["policy"], "pen");
   EXPECT_GT(lines[0]["cycle_time_s"].get<double>(), 0.0);
-  const Json summary = Json::parse(ReadFile(out / "summary.json"));
+  const Json summary = Json::parse(ReadWholeFile(out / "summary.json"));
   EXPECT_EQ(summary["trials"], 1);
 }
 

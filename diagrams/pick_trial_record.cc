@@ -1,0 +1,21 @@
+#include "tracepick/diagrams/pick_trial_record.h"
+
+namespace tracepick::diagrams {
+
+void CopyOutcome(const pick::PickOutcome& outcome, double now, PickTrialRecord* record) {
+  PickTrialRecord& r = *record;
+  r.cycle_time_s = (outcome.done ? outcome.end_time : now) - outcome.start_time;
+  r.attempts = outcome.attempts;
+  r.phases = outcome.phases;
+  if (!outcome.done) r.phases.emplace_back(pick::PickPhaseName(outcome.phase), now - outcome.start_time);
+  if (outcome.plan) {
+    r.gripper = outcome.plan->GripperName();
+    r.quality = outcome.plan->quality;
+    r.predicted_point_R = outcome.plan->p_RS;
+    r.predicted_pixel = Eigen::Vector2d(outcome.plan->u, outcome.plan->v);
+  }
+  r.pen_pixel = outcome.pen_pixel;
+  r.true_point_R = outcome.grip_point_R;
+}
+
+}  // namespace tracepick::diagrams

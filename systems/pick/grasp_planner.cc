@@ -179,7 +179,7 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
                      to_string(config_.gripper) + "' may use";
     return result;
   }
-  // The surface point the operator touched (median depth around the ROI pixel), if known.
+  // The surface point the operator touched (the near depths around the ROI pixel), if known.
   std::optional<Eigen::Vector3d> roi_point;
   if (roi_center && roi_center->allFinite()) {
     const int u = static_cast<int>(std::lround(roi_center->x())), v = static_cast<int>(std::lround(roi_center->y()));

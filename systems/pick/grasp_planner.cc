@@ -199,25 +199,32 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
       roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), *near, frame->X_RC, frame->intrinsics);
     }
   }
+  // Why a surface point is not on the touched part (too far, or a step to another surface), or "".
+  const auto off_roi = [&](const Eigen::Vector3d& p_RS) -> std::string {
+    if (!roi_point) return "";
+    if ((p_RS - *roi_point).norm() > config_.max_roi_distance) {
+      return Mm((p_RS - *roi_point).norm()) + " from the touched point (more than " + Mm(config_.max_roi_distance) +
+             "): likely another part";
+    }
+    if (std::abs(p_RS.z() - roi_point->z()) > config_.max_roi_height_step) {
+      return Mm(p_RS.z() - roi_point->z()) + " above the touched point (more than +-" +
+             Mm(config_.max_roi_height_step) + "): another surface";
+    }
+    return "";
+  };
   for (const Option& option : options) {
     if (static_cast<int>(result.plans.size()) >= config_.max_plans) break;
     std::string why;
     std::optional<GraspPlan> plan;
     if (option.jaw) {
       plan = PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why);
-    } else if (fits[option.index]) {
-      plan = PlanSuction(candidates.suction[option.index], option.index, *fits[option.index], *frame, q, &why);
-    } else {
+      // The jaw's surface point is known only once solved.
+      if (plan && !(why = off_roi(plan->p_RS)).empty()) plan.reset();
+    } else if (!fits[option.index]) {
       why = fit_why[option.index];
-    }
-    if (plan && roi_point && (plan->p_RS - *roi_point).norm() > config_.max_roi_distance) {
-      why = Mm((plan->p_RS - *roi_point).norm()) + " from the touched point (more than " +
-            Mm(config_.max_roi_distance) + "): likely another part";
-      plan.reset();
-    } else if (plan && roi_point && std::abs(plan->p_RS.z() - roi_point->z()) > config_.max_roi_height_step) {
-      why = Mm(plan->p_RS.z() - roi_point->z()) + " above the touched point (more than +-" +
-            Mm(config_.max_roi_height_step) + "): another surface";
-      plan.reset();
+    } else if ((why = off_roi(fits[option.index]->solved.p_RT)).empty()) {
+      // The pad's point is the fitted one: refused before any IK when it is off the part.
+      plan = PlanSuction(candidates.suction[option.index], option.index, *fits[option.index], *frame, q, &why);
     }
     if (plan) {
       plan->score = option.score;

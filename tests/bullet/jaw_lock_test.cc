@@ -34,6 +34,26 @@ GripperCommand OpenJaw() {
   return open;
 }
 
+// A catalogue part at a pose recorded from a failing trial.
+struct Placed {
+  int id;
+  const char* type;
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;  // w, x, y, z
+};
+
+std::vector<PartInstance> PartsAt(const std::vector<Placed>& placed) {
+  const parts::PartCatalogue catalogue = parts::PartCatalogue::LoadDefault();
+  std::vector<PartInstance> parts;
+  for (const Placed& p : placed) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = p.q.normalized().toRotationMatrix();
+    X.translation() = p.p;
+    parts.push_back(PartInstance{p.id, std::make_shared<const parts::PartType>(catalogue.Get(p.type)), X});
+  }
+  return parts;
+}
+
 double MaxFingerSpeed(const CellWorld& world) {
   // State layout (CellWorld::GetState): time, arm q (6), arm v (6), finger q (2), finger v (2).
   const Eigen::VectorXd x = world.GetState();
@@ -48,12 +68,6 @@ double MaxFingerSpeed(const CellWorld& world) {
 // is that cell at t = 5.150 s (the parts at rest, the arm at its pose), with the approach's joint
 // velocity held. With jaw_holding_force = 0 (the old jaw) it blew up at t = 0.09 s here.
 TEST(JawLockTest, AFingerPressedOntoAPartByTheArmStaysStable) {
-  struct Placed {
-    int id;
-    const char* type;
-    Eigen::Vector3d p;
-    Eigen::Quaterniond q;  // w, x, y, z
-  };
   const std::vector<Placed> placed = {
       {1, "baseplate", {0.755223, 0.100076, 0.013500}, {0.000000, 0.739969, -0.672641, -0.000000}},
       {2, "housing", {0.546870, -0.099932, 0.030000}, {0.662440, 0.662440, -0.247332, -0.247332}},
@@ -62,15 +76,7 @@ TEST(JawLockTest, AFingerPressedOntoAPartByTheArmStaysStable) {
       {5, "baseplate", {0.729178, -0.091506, 0.013500}, {-0.000000, -0.168117, 0.985767, 0.000000}},
       {6, "support_gearwheel", {0.639981, 0.144228, 0.031157}, {-0.401949, -0.021402, 0.183290, 0.896875}},
   };
-  const parts::PartCatalogue catalogue = parts::PartCatalogue::LoadDefault();
-  std::vector<PartInstance> parts;
-  for (const Placed& p : placed) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = p.q.normalized().toRotationMatrix();
-    X.translation() = p.p;
-    parts.push_back(PartInstance{p.id, std::make_shared<const parts::PartType>(catalogue.Get(p.type)), X});
-  }
-  CellWorld world({}, parts);
+  CellWorld world({}, PartsAt(placed));
   const ArmVector q0 = (ArmVector() << 2.646282, -1.477255, 2.352044, -2.447528, -1.560668, -1.175747).finished();
   const ArmVector v = (ArmVector() << 0.002178, 0.205834, 0.078414, -0.284270, -0.000004, 0.002178).finished();
   world.SetArmPositions(q0);
@@ -102,12 +108,6 @@ TEST(JawLockTest, AFingerPressedOntoAPartByTheArmStaysStable) {
 // housing's sloped edge was flung inwards, ahead of its screw, at 2-3 m/s. This is that cell at
 // the start of the grip, parts at rest. With jaw_holding_force = 0 it blew up at t = 0.16 s here.
 TEST(JawLockTest, AClosingFingerWedgedOnAPartUnderTheArmsPressStaysStable) {
-  struct Placed {
-    int id;
-    const char* type;
-    Eigen::Vector3d p;
-    Eigen::Quaterniond q;  // w, x, y, z
-  };
   const std::vector<Placed> placed = {
       {1, "housing", {0.592493, -0.110153, 0.056158}, {-0.227076, -0.615652, 0.041137, 0.753470}},
       {2, "housing", {0.549736, -0.134952, 0.030000}, {0.635772, 0.635776, -0.309503, -0.309501}},
@@ -116,15 +116,7 @@ TEST(JawLockTest, AClosingFingerWedgedOnAPartUnderTheArmsPressStaysStable) {
       {5, "support_gearwheel", {0.700526, -0.094376, 0.012000}, {0.000000, 0.730229, -0.683202, 0.000000}},
       {6, "support_gearwheel", {0.732734, -0.128469, 0.016000}, {0.000001, -0.042432, 0.999099, 0.000002}},
   };
-  const parts::PartCatalogue catalogue = parts::PartCatalogue::LoadDefault();
-  std::vector<PartInstance> parts;
-  for (const Placed& p : placed) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = p.q.normalized().toRotationMatrix();
-    X.translation() = p.p;
-    parts.push_back(PartInstance{p.id, std::make_shared<const parts::PartType>(catalogue.Get(p.type)), X});
-  }
-  CellWorld world({}, parts);
+  CellWorld world({}, PartsAt(placed));
   world.SetArmPositions((ArmVector() << 2.744257, -1.457622, 2.227688, -2.393471, -1.592048, 1.453597).finished());
   world.SetJawWidth(0.039797);
   world.SetArmCommand((ArmVector() << 2.744261, -1.457574, 2.291768, -2.393439, -1.591972, 1.453268).finished());

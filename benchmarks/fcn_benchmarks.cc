@@ -1,6 +1,8 @@
 // The FCN in libtorch (CPU). Goals on this 2-core machine (issue #5):
-//   BM_FcnInfer/156  both default models (suction + grasp) on one 156 x 156 crop: <= 5 ms
-//   BM_FcnInfer/300  the same at 300 x 300: <= 25 ms
+//   BM_FcnInfer/156/P/R  both default models (suction + grasp) on one 156 x 156 crop: <= 5 ms
+//   BM_FcnInfer/300/P/R  the same at 300 x 300: <= 25 ms
+//     P: precision 0 float32, 1 bfloat16 (fcn_precision.h); R: 0 one model after the other with
+//     the process's threads, 1 both at once on NetworkPairRunner's two one-thread workers.
 //   BM_TrainStep     Adam steps on batches of 16 156 x 156 samples (suction model): samples/s;
 //                    goal: 1464 samples x 70 epochs (the thesis's budget) in <= 15 min, i.e.
 //                    >= 114 samples/s.
@@ -19,6 +21,7 @@
 #include "tracepick/perception/fcn/fcn_model.h"
 #include "tracepick/perception/fcn/fcn_predictor.h"
 #include "tracepick/perception/fcn/fcn_trainer.h"
+#include "tracepick/perception/fcn/network_pair_runner.h"
 #include "tracepick/perception/fcn/torch_runtime.h"
 
 namespace tracepick::perception {
@@ -34,19 +37,37 @@ FloatImage RandomCrop(int size, std::uint64_t seed) {
 
 void BM_FcnInfer(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
-  const FcnModel suction(FcnArchitecture::Default(), FcnTask::kSuction, 1);
-  const FcnModel grasp(FcnArchitecture::Default(), FcnTask::kGrasp, 2);
+  const FcnPrecision precision = state.range(1) ? FcnPrecision::kBFloat16 : FcnPrecision::kFloat32;
+  FcnModel suction(FcnArchitecture::Default(), FcnTask::kSuction, 1);
+  FcnModel grasp(FcnArchitecture::Default(), FcnTask::kGrasp, 2);
+  suction.SetInferencePrecision(precision);
+  grasp.SetInferencePrecision(precision);
   const FloatImage input = RandomCrop(size, 3);
-  for (int i = 0; i < 3; ++i) suction.Forward(input), grasp.Forward(input);  // warm up oneDNN
+  std::unique_ptr<NetworkPairRunner> runner;
+  if (state.range(2)) runner = std::make_unique<NetworkPairRunner>();
+  std::vector<FloatImage> s, g;
+  auto run = [&] {
+    if (runner) {
+      runner->Run(&suction, &grasp, input, &s, &g);
+    } else {
+      s = suction.Forward(input);
+      g = grasp.Forward(input);
+    }
+  };
+  for (int i = 0; i < 3; ++i) run();  // warm up oneDNN
   for (auto _ : state) {
-    auto s = suction.Forward(input);
-    auto g = grasp.Forward(input);
+    run();
     benchmark::DoNotOptimize(s.front().data());
     benchmark::DoNotOptimize(g.front().data());
   }
-  state.counters["threads"] = TorchThreads();
+  state.counters["threads"] = runner ? 2 : TorchThreads();
 }
-BENCHMARK(BM_FcnInfer)->Arg(156)->Arg(300)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FcnInfer)
+    ->ArgsProduct({{156, 300}, {0, 1}, {0, 1}})
+    ->ArgNames({"", "bf16", "pair"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 void BM_TrainStep(benchmark::State& state) {
   constexpr int kBatch = 16, kSize = 156;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tracepick/common/frames.h"
+#include "tracepick/perception/fcn/fcn_precision.h"
 #include "tracepick/systems/motion/kinematics/joint_limits.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 
@@ -67,6 +68,8 @@ std::shared_ptr<const perception::FcnPredictor> MakeFcnPredictor(const PickSimul
   // point, in pixels at the view height (the crop is at the camera's full resolution).
   perception::FcnPredictorConfig fcn;
   fcn.max_peak_distance_px = setup.planner.max_roi_distance * setup.intrinsics.fx() / config.sequencer.view_height;
+  fcn.precision = perception::ParseFcnPrecision(config.model_precision);
+  fcn.parallel_networks = config.parallel_networks;
   return std::make_shared<const perception::FcnPredictor>(perception::FcnPredictor::FromFiles(
       ResolveModelPath(config.suction_model), ResolveModelPath(config.grasp_model), fcn));
 }

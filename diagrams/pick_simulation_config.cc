@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tracepick/common/strict_yaml_reader.h"
+#include "tracepick/perception/fcn/fcn_precision.h"
 #include "tracepick/systems/motion/kinematics/joint_limits.h"
 
 namespace tracepick::diagrams {
@@ -42,6 +43,11 @@ ProposerPolicy ParseProposerPolicy(const std::string& text) {
 void PickSimulationConfig::Validate() const {
   if (policy == ProposerPolicy::kFcn && suction_model.empty() && grasp_model.empty()) {
     throw std::invalid_argument("models: policy fcn needs a suction or a grasp model");
+  }
+  try {
+    perception::ParseFcnPrecision(model_precision);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("models.precision: ") + e.what());
   }
   if (parts_per_bin < 1) throw std::invalid_argument("scene.parts_per_bin must be >= 1, got " + std::to_string(parts_per_bin));
   if (scene_pool < 1) throw std::invalid_argument("scene.pool must be >= 1, got " + std::to_string(scene_pool));
@@ -82,9 +88,11 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
     }
   }
   const YAML::Node models = root["models"];
-  r.Keys(models, "models", {"suction", "grasp"});
+  r.Keys(models, "models", {"suction", "grasp", "precision", "parallel"});
   r.Get(models, "suction", "models", &c.suction_model);
   r.Get(models, "grasp", "models", &c.grasp_model);
+  r.Get(models, "precision", "models", &c.model_precision);
+  r.Get(models, "parallel", "models", &c.parallel_networks);
 
   const YAML::Node scene = root["scene"];
   r.Keys(scene, "scene", {"parts_per_bin", "mix", "pool", "depth_noise"});

@@ -38,6 +38,12 @@ struct PickSimulationConfig {
   /// Model files (absolute, or relative to the models directory); "" = none.
   std::string suction_model{"fcn/suction.pt"};
   std::string grasp_model{"fcn/grasp.pt"};
+  /// Inference precision (fp32 | bf16 | auto, perception/fcn/fcn_precision.h). float32 by
+  /// default: trials stay bit-identical across machines, bfloat16 ones only on CPUs alike.
+  std::string model_precision{"fp32"};
+  /// Both networks at once on two one-thread workers (FcnPredictorConfig::parallel_networks):
+  /// for one cell in real time (`tracepick run`); Monte-Carlo runs already use every core.
+  bool parallel_networks{false};
   /// Scene: parts dropped into the bin, drawn from `mix` (empty: the whole catalogue). Trials
   /// cycle through `scene_pool` settled bins (scene j seeded from the run seed and j).
   int parts_per_bin{6};

@@ -19,6 +19,7 @@
 #include "tracepick/perception/dataset/sample_builder.h"
 #include "tracepick/perception/fcn/fcn_predictor.h"
 #include "tracepick/perception/fcn/torch_runtime.h"
+#include "tracepick/systems/motion/kinematics/models_directory.h"
 
 namespace tracepick::apps {
 namespace {
@@ -72,7 +73,8 @@ CLI::App* AddEvaluateCommand(CLI::App* parent, EvaluateOptions* o) {
       ->type_name("DIR")
       ->required()
       ->check(CLI::ExistingDirectory);
-  evaluate->add_option("--suction-model", o->suction_model, "Suction model file (from `tracepick train`)")
+  evaluate->add_option("--suction-model", o->suction_model,
+                       "Suction model file (from `tracepick train`); without either model: both shipped ones")
       ->type_name("FILE")
       ->check(CLI::ExistingFile);
   evaluate->add_option("--grasp-model", o->grasp_model, "Grasp model file (from `tracepick train`)")
@@ -87,15 +89,24 @@ CLI::App* AddEvaluateCommand(CLI::App* parent, EvaluateOptions* o) {
   evaluate->add_option("--threads", o->threads, "libtorch threads (0 = one per hardware thread)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  evaluate->add_option("--precision", o->precision,
+                       "Inference precision: fp32, bf16 (faster where the CPU has AVX-512 BF16), auto")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fp32", "bf16", "auto"}));
   return evaluate;
 }
 
 int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err, bool err_is_terminal) {
-  if (o.suction_model.empty() && o.grasp_model.empty()) {
-    throw std::runtime_error("no model to evaluate: give --suction-model and/or --grasp-model (no shipped models yet)");
+  std::string suction_model = o.suction_model, grasp_model = o.grasp_model;
+  if (suction_model.empty() && grasp_model.empty()) {
+    suction_model = motion::FindModelFile("fcn/suction.pt");
+    grasp_model = motion::FindModelFile("fcn/grasp.pt");
+    err << "evaluate: the shipped models " << suction_model << " and " << grasp_model << "\n";
   }
   SetTorchThreads(o.threads);
-  const FcnPredictor predictor = FcnPredictor::FromFiles(o.suction_model, o.grasp_model);
+  FcnPredictorConfig predictor_config;
+  predictor_config.precision = ParseFcnPrecision(o.precision);
+  const FcnPredictor predictor = FcnPredictor::FromFiles(suction_model, grasp_model, predictor_config);
   const LoadedDataset dataset = LoadDataset(o.data, BadSamplePolicy::kSkipAndReport);
   for (const DatasetIssue& issue : dataset.skipped) err << "evaluate: skipped " << issue.file << ": " << issue.reason << "\n";
 

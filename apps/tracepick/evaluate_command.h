@@ -11,8 +11,9 @@ namespace tracepick::apps {
 
 struct EvaluateOptions {
   std::string data;           ///< dataset root
-  std::string suction_model;  ///< model file (fcn_model_file.h); empty = not evaluated
+  std::string suction_model;  ///< model file (fcn_model_file.h); both empty = the shipped models
   std::string grasp_model;
+  std::string precision{"fp32"};  ///< FcnPrecision name: fp32 | bf16 | auto
   std::string out{"out/evaluate/evaluation.json"};
   int overlays{20};           ///< overlay PNGs per task (0 = none)
   int threads{2};
@@ -26,8 +27,9 @@ struct EvaluateOptions {
 /// "grasp_success_rate", ...}}}) and overlay PNGs in FILE's folder (overlays/).
 CLI::App* AddEvaluateCommand(CLI::App* parent, EvaluateOptions* options);
 
-/// Runs it: the per-part table to `out`, progress to `err`. Returns 0; throws std::exception on
-/// runtime errors (no model given, bad model or data files, unwritable output).
+/// Runs it: the per-part table to `out`, progress to `err`. Without a model file it scores the
+/// shipped models (models/fcn/). Returns 0; throws std::exception on runtime errors (bad model or
+/// data files, bad precision, unwritable output).
 int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err, bool err_is_terminal);
 
 }  // namespace tracepick::apps

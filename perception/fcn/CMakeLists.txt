@@ -11,12 +11,16 @@ add_library(tracepick_fcn
   fcn_predictor.cc
   fcn_predictor_block.cc
   fcn_model_file.cc
+  fcn_precision.cc
   # torch:
   fcn_model.cc
   fcn_trainer.cc
+  network_pair_runner.cc
   torchscript_model.cc
   torch_runtime.cc)
 add_library(tracepick::fcn ALIAS tracepick_fcn)
-target_link_libraries(tracepick_fcn PUBLIC tracepick PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+find_package(OpenMP REQUIRED)  # the pair runner sets its workers' OpenMP team size (libtorch's runtime)
+target_link_libraries(tracepick_fcn PUBLIC tracepick PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json
+                      OpenMP::OpenMP_CXX)
 # Torch's exported flags (-D_GLIBCXX_USE_CXX11_ABI etc.) only for our own sources.
 target_compile_options(tracepick_fcn PRIVATE ${TORCH_CXX_FLAGS})

@@ -40,14 +40,18 @@ torch::Tensor FcnModuleImpl::forward(torch::Tensor x) {
         sizes.push_back({x.size(2), x.size(3)});
         x = F::max_pool2d(x, F::MaxPool2dFuncOptions(2).stride(2));
         break;
-      case Kind::kUpsample:
-        // align_corners = true as GG-CNN2's nn.UpsamplingBilinear2d.
-        x = F::interpolate(x, F::InterpolateFuncOptions()
-                                  .size(sizes.back())
-                                  .mode(torch::kBilinear)
-                                  .align_corners(true));
+      case Kind::kUpsample: {
+        // align_corners = true as GG-CNN2's nn.UpsamplingBilinear2d. In float32 always: this
+        // libtorch's bfloat16 bilinear kernel is 2-3x slower than converting there and back.
+        const auto type = x.scalar_type();
+        x = F::interpolate(x.to(torch::kFloat32), F::InterpolateFuncOptions()
+                                                      .size(sizes.back())
+                                                      .mode(torch::kBilinear)
+                                                      .align_corners(true))
+                .to(type);
         sizes.pop_back();
         break;
+      }
     }
   }
   return head_->forward(x);
@@ -75,6 +79,14 @@ void ToChannelsLast(FcnModule& module) {
   for (auto& p : module->parameters()) {
     if (p.dim() == 4) p.set_data(p.contiguous(torch::MemoryFormat::ChannelsLast));
   }
+}
+
+void FcnModelImpl::RefreshInferenceCopy() {
+  if (!inference) return;
+  torch::NoGradGuard no_grad;
+  auto source = module->parameters();
+  auto target = inference->parameters();
+  for (std::size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);  // converts to bfloat16
 }
 
 torch::Tensor ImagesToTensor(const std::vector<FloatImage>& images) {
@@ -133,6 +145,10 @@ std::vector<std::vector<FloatImage>> FcnModel::Forward(const std::vector<FloatIm
   CheckFcnInputs(inputs, Describe());
   c10::InferenceMode inference;
   // forward() is not const in torch; in eval mode it changes nothing (no batch norm, no dropout).
+  if (impl_->inference) {
+    const torch::Tensor input = internal::ImagesToTensor(inputs).to(torch::kBFloat16);
+    return internal::TensorToImages(impl_->inference->forward(input));
+  }
   torch::Tensor output = impl_->module->forward(internal::ImagesToTensor(inputs));
   return internal::TensorToImages(output);
 }
@@ -175,15 +191,32 @@ void FcnModel::LoadWeights(const std::string& path) {
     }
     item.value().copy_(value);
   }
+  impl_->RefreshInferenceCopy();
 }
 
 FcnModel FcnModel::Clone() const {
   FcnModel copy(architecture_, task_, 0);
-  torch::NoGradGuard no_grad;
-  auto source = impl_->module->parameters();
-  auto target = copy.impl_->module->parameters();
-  for (std::size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
+  {
+    torch::NoGradGuard no_grad;
+    auto source = impl_->module->parameters();
+    auto target = copy.impl_->module->parameters();
+    for (std::size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
+  }
+  copy.SetInferencePrecision(precision_);
   return copy;
+}
+
+void FcnModel::SetInferencePrecision(FcnPrecision precision) {
+  precision_ = ResolveFcnPrecision(precision);
+  if (precision_ == FcnPrecision::kFloat32) {
+    impl_->inference = nullptr;
+    return;
+  }
+  impl_->inference = internal::FcnModule(architecture_, output_channels());
+  impl_->inference->to(torch::kBFloat16);
+  internal::ToChannelsLast(impl_->inference);
+  impl_->inference->eval();
+  impl_->RefreshInferenceCopy();
 }
 
 }  // namespace tracepick::perception

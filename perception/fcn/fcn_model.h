@@ -7,6 +7,7 @@
 
 #include "tracepick/perception/fcn/fcn_architecture.h"
 #include "tracepick/perception/fcn/fcn_network.h"
+#include "tracepick/perception/fcn/fcn_precision.h"
 
 namespace tracepick::perception {
 
@@ -18,8 +19,9 @@ struct FcnModelImpl;  // the torch::nn module (fcn_model_impl.h, torch inside)
 /// linear 1 x 1 output conv (as GG-CNN's heads), Xavier-uniform weights and zero biases drawn
 /// from its own generator seeded with `seed` (no global RNG, so two models built with one seed
 /// are identical). Inference runs under c10::InferenceMode in channels-last layout, with the
-/// process's libtorch thread count (SetTorchThreads). Forward is thread-safe; Train (FcnTrainer)
-/// and LoadWeights are not, and must not run while another thread calls Forward.
+/// process's libtorch thread count (SetTorchThreads), in float32 unless SetInferencePrecision says
+/// otherwise. Forward is thread-safe; Train (FcnTrainer), LoadWeights and SetInferencePrecision
+/// are not, and must not run while another thread calls Forward.
 class FcnModel final : public FcnNetwork {
  public:
   FcnModel(const FcnArchitecture& architecture, FcnTask task, std::uint64_t seed = 0);
@@ -43,7 +45,13 @@ class FcnModel final : public FcnNetwork {
   /// std::runtime_error naming the path when it is missing, corrupt or of another shape.
   void LoadWeights(const std::string& path);
 
-  /// A deep copy (weights included).
+  /// Runs Forward in `precision` (kAuto: what this CPU runs fastest, fcn_precision.h). bfloat16
+  /// keeps a converted copy of the float32 weights, refreshed by LoadWeights and FcnTrainer.
+  void SetInferencePrecision(FcnPrecision precision);
+  /// kFloat32 or kBFloat16 (never kAuto).
+  FcnPrecision inference_precision() const { return precision_; }
+
+  /// A deep copy (weights and inference precision included).
   FcnModel Clone() const;
 
   /// For FcnTrainer.
@@ -53,6 +61,7 @@ class FcnModel final : public FcnNetwork {
  private:
   FcnArchitecture architecture_;
   FcnTask task_;
+  FcnPrecision precision_{FcnPrecision::kFloat32};
   std::unique_ptr<internal::FcnModelImpl> impl_;
 };
 

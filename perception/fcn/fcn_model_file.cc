@@ -140,7 +140,7 @@ void WriteTorchScriptMetadata(const std::string& path, FcnModelMetadata metadata
   WriteText(FcnMetadataPath(path), metadata.ToJson());
 }
 
-LoadedFcnModel LoadFcnModel(const std::string& path) {
+LoadedFcnModel LoadFcnModel(const std::string& path, FcnPrecision precision) {
   const std::string meta_path = FcnMetadataPath(path);
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("model file '" + path + "': no such file");
   std::ifstream in(meta_path);
@@ -176,6 +176,7 @@ LoadedFcnModel LoadFcnModel(const std::string& path) {
   }
   auto model = std::make_shared<FcnModel>(architecture, m.task);
   model->LoadWeights(path);
+  model->SetInferencePrecision(precision);
   loaded.network = model;
   return loaded;
 }

@@ -61,8 +61,9 @@ struct LoadedFcnModel {
 /// Loads a model saved by SaveFcnModel, or a TorchScript file whose metadata JSON says
 /// "format": "torchscript" (write one with WriteTorchScriptMetadata). Throws std::runtime_error
 /// naming the file for a missing or corrupt weights or metadata file, an unknown format or
-/// version, or weights that do not fit the metadata's architecture/task.
-LoadedFcnModel LoadFcnModel(const std::string& path);
+/// version, or weights that do not fit the metadata's architecture/task. A tracepick model runs
+/// in `precision` (FcnModel::SetInferencePrecision); a TorchScript model always runs as exported.
+LoadedFcnModel LoadFcnModel(const std::string& path, FcnPrecision precision = FcnPrecision::kFloat32);
 
 /// Writes the metadata file for a TorchScript model at `path` (format "torchscript"); its
 /// output channel count is checked by loading it.

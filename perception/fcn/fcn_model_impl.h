@@ -26,7 +26,11 @@ class FcnModuleImpl : public torch::nn::Module {
 TORCH_MODULE(FcnModule);
 
 struct FcnModelImpl {
-  FcnModule module{nullptr};
+  FcnModule module{nullptr};     ///< float32: trained, saved, loaded
+  FcnModule inference{nullptr};  ///< bfloat16 copy of `module` for Forward, or null (float32)
+
+  /// Rebuilds `inference` from `module`'s weights when it exists (after training or loading).
+  void RefreshInferenceCopy();
 };
 
 /// Xavier-uniform weights (gain 1) and zero biases from a generator seeded with `seed`.

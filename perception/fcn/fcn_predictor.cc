@@ -7,6 +7,7 @@
 
 #include "tracepick/perception/fcn/fcn_model_file.h"
 #include "tracepick/perception/fcn/fcn_postprocessing.h"
+#include "tracepick/perception/fcn/network_pair_runner.h"
 
 namespace tracepick::perception {
 
@@ -65,6 +66,7 @@ FcnPredictor::FcnPredictor(std::shared_ptr<const FcnNetwork> suction, std::share
                                 std::to_string(grasp_->output_channels()) +
                                 " output channels, expected 3 (quality, sin, cos) or 4 (+ width)");
   }
+  if (config_.parallel_networks && suction_ && grasp_) runner_ = std::make_shared<NetworkPairRunner>();
 }
 
 FcnPredictor FcnPredictor::FromFiles(const std::string& suction_path, const std::string& grasp_path,
@@ -72,14 +74,14 @@ FcnPredictor FcnPredictor::FromFiles(const std::string& suction_path, const std:
   std::shared_ptr<const FcnNetwork> suction, grasp;
   std::optional<FcnModelMetadata> suction_meta;
   if (!suction_path.empty()) {
-    LoadedFcnModel loaded = LoadFcnModel(suction_path);
+    LoadedFcnModel loaded = LoadFcnModel(suction_path, config.precision);
     loaded.metadata.CheckCompatible(FcnTask::kSuction, loaded.metadata.preprocess, suction_path);
     suction = loaded.network;
     suction_meta = loaded.metadata;
     config.preprocess = loaded.metadata.preprocess;
   }
   if (!grasp_path.empty()) {
-    LoadedFcnModel loaded = LoadFcnModel(grasp_path);
+    LoadedFcnModel loaded = LoadFcnModel(grasp_path, config.precision);
     if (suction_meta) {
       loaded.metadata.CheckCompatible(FcnTask::kGrasp, suction_meta->preprocess, grasp_path);
     } else {
@@ -123,10 +125,14 @@ FcnPrediction FcnPredictor::PredictCrop(const FloatImage& input, const CropWindo
                                 std::to_string(input.rows()) + " px, the models expect " + std::to_string(s) + " x " +
                                 std::to_string(s) + " (preprocess '" + config_.preprocess.ToString() + "')");
   }
-  // Two sequential calls cost within 10 % of any fused variant (DESIGN.md); no threads here.
   std::vector<FloatImage> suction_outputs, grasp_outputs;
-  if (suction_) suction_outputs = suction_->Forward(input);
-  if (grasp_) grasp_outputs = grasp_->Forward(input);
+  if (runner_) {
+    runner_->Run(suction_.get(), grasp_.get(), input, &suction_outputs, &grasp_outputs);
+  } else {
+    // Two sequential calls cost within 10 % of any fused variant (DESIGN.md).
+    if (suction_) suction_outputs = suction_->Forward(input);
+    if (grasp_) grasp_outputs = grasp_->Forward(input);
+  }
   return PostProcess(suction_ ? &suction_outputs : nullptr, grasp_ ? &grasp_outputs : nullptr, window);
 }
 

@@ -8,11 +8,14 @@
 
 #include "tracepick/perception/depth_image.h"
 #include "tracepick/perception/fcn/fcn_network.h"
+#include "tracepick/perception/fcn/fcn_precision.h"
 #include "tracepick/perception/float_image.h"
 #include "tracepick/perception/grasp_candidates.h"
 #include "tracepick/perception/labels/preprocessing.h"
 
 namespace tracepick::perception {
+
+class NetworkPairRunner;
 
 /// The candidates live in the torch-free proposer contract (grasp_candidates.h); the FCN's name
 /// for them stays. Here each list holds the top-k local maxima of a smoothed quality map, the
@@ -61,6 +64,13 @@ struct FcnPredictorConfig {
   /// wasted candidates. 0: anywhere in the crop.
   double max_peak_distance_px{0.0};
   double grasp_max_width_px{150.0};  ///< scale of the width channel
+  /// Inference precision of the models FromFiles loads (fcn_precision.h); ignored by the
+  /// constructor, which takes the networks as they are.
+  FcnPrecision precision{FcnPrecision::kFloat32};
+  /// Run both networks at once on two worker threads with one libtorch thread each
+  /// (NetworkPairRunner): the faster way on two free cores, e.g. one pick cell in real time; off
+  /// where trials already run one per core (tracepick simulate).
+  bool parallel_networks{false};
 
   /// Throws std::invalid_argument naming the field.
   void Validate() const;
@@ -72,7 +82,8 @@ struct FcnPredictorConfig {
 /// Candidates are in full-image pixels (CropWindow::ToFull), also for crops that reach over the
 /// image border (outside pixels are holes, preprocessing.h).
 ///
-/// Thread-safe: Predict is const and keeps no per-call state; the networks are shared.
+/// Thread-safe: Predict is const and keeps no per-call state; the networks are shared (with
+/// parallel_networks, concurrent calls take turns on the one pair of workers).
 class FcnPredictor {
  public:
   /// Either network may be null, not both (std::invalid_argument). A suction network must have 1
@@ -107,6 +118,7 @@ class FcnPredictor {
   std::shared_ptr<const FcnNetwork> suction_;
   std::shared_ptr<const FcnNetwork> grasp_;
   FcnPredictorConfig config_;
+  std::shared_ptr<NetworkPairRunner> runner_;  ///< with parallel_networks and both networks
 };
 
 }  // namespace tracepick::perception

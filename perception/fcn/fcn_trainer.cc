@@ -258,6 +258,7 @@ FcnTrainingResult FcnTrainer::Train(FcnModel* model, const std::vector<FcnSample
     for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].copy_(best_parameters[i]);
   }
   module->eval();
+  model->impl().RefreshInferenceCopy();
   return result;
 }
 

@@ -73,6 +73,13 @@ TEST(PickSetupTest, TheFcnPredictorLooksOnlyNearTheTouchedPoint) {
   const auto fcn = MakeFcnPredictor(config, setup);
   ASSERT_TRUE(fcn);
   EXPECT_NEAR(fcn->config().max_peak_distance_px, 0.03 * setup.intrinsics.fx() / config.sequencer.view_height, 1e-9);
+  EXPECT_EQ(fcn->config().precision, perception::FcnPrecision::kFloat32);
+  EXPECT_FALSE(fcn->config().parallel_networks);
+  config.model_precision = "bf16";
+  config.parallel_networks = true;
+  const auto fast = MakeFcnPredictor(config, setup);
+  EXPECT_EQ(fast->config().precision, perception::FcnPrecision::kBFloat16);
+  EXPECT_TRUE(fast->config().parallel_networks);
   config.policy = ProposerPolicy::kPen;
   EXPECT_FALSE(MakeFcnPredictor(config, setup));
   EXPECT_EQ(ResolveModelPath(""), "");

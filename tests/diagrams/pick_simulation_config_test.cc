@@ -11,12 +11,15 @@ TEST(PickSimulationConfigTest, EmptyTextIsTheDefaultScenario) {
   const PickSimulationConfig c = ParsePickSimulationConfig("", "empty.yaml");
   EXPECT_EQ(c.policy, ProposerPolicy::kFcn);
   EXPECT_EQ(c.suction_model, "fcn/suction.pt");
+  EXPECT_EQ(c.model_precision, "fp32");
+  EXPECT_FALSE(c.parallel_networks);
   EXPECT_EQ(c.planner.gripper, pick::GripperPolicy::kBestQuality);
 }
 
 TEST(PickSimulationConfigTest, ReadsEverySection) {
   const PickSimulationConfig c = ParsePickSimulationConfig(
       "policy: analytic\n"
+      "models: {suction: a.pt, grasp: b.pt, precision: bf16, parallel: true}\n"
       "scene: {parts_per_bin: 3, pool: 2, mix: [housing], depth_noise: false}\n"
       "gripper: {policy: jaw-only, pad: S, jaw_force_n: 7}\n"
       "poses: {view_height: 0.4, place: [0.2, 0.5, 0.1]}\n"
@@ -27,6 +30,9 @@ TEST(PickSimulationConfigTest, ReadsEverySection) {
       "trial: {timeout_s: 20}\n",
       "full.yaml");
   EXPECT_EQ(c.policy, ProposerPolicy::kAnalytic);
+  EXPECT_EQ(c.grasp_model, "b.pt");
+  EXPECT_EQ(c.model_precision, "bf16");
+  EXPECT_TRUE(c.parallel_networks);
   EXPECT_EQ(c.parts_per_bin, 3);
   EXPECT_EQ(c.scene_pool, 2);
   EXPECT_EQ(c.mix, std::vector<std::string>{"housing"});
@@ -51,6 +57,8 @@ TEST(PickSimulationConfigTest, BadInputNamesFileKeyAndProblem) {
       {"sceen: {}\n", "sceen: unknown key"},
       {"scene: {parts_per_bin: many}\n", "scene.parts_per_bin: cannot read 'many' as an integer"},
       {"policy: magic\n", "unknown policy 'magic'"},
+      {"models: {precision: half}\n", "models.precision: FCN precision 'half'"},
+      {"models: {parallel: 2}\n", "models.parallel"},
       {"gripper: {policy: both}\n", "unknown gripper policy 'both'"},
       {"poses: {place: [1, 2]}\n", "poses.place: expected 3 numbers, got 2"},
       {"faults: {camera_drop: 2}\n", "drop_probability must be in [0, 1]"},

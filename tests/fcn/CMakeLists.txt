@@ -19,3 +19,6 @@ add_dependencies(fcn_commands_test tracepick_cli)
 # The shipped models under models/fcn/ (found through motion::FindModelFile), on rendered pick views.
 tracepick_add_test(shipped_model_test shipped_model_test.cc)
 target_link_libraries(shipped_model_test PRIVATE tracepick_fcn tracepick_synthetic)
+
+tracepick_add_test(fcn_inference_speedups_test fcn_inference_speedups_test.cc)
+target_link_libraries(fcn_inference_speedups_test PRIVATE tracepick_fcn)

@@ -100,9 +100,19 @@ TEST(FcnCommandsTest, TrainThenEvaluateOnAToyDataset) {
   evaluate.grasp_model = train.out;
   TRACEPICK_EXPECT_THROWS_MESSAGE(RunEvaluate(evaluate, out, err, false), std::runtime_error,
                                   "was trained with preprocessing");
+  evaluate.grasp_model = (root / "models" / "grasp.pt").string();
+  evaluate.precision = "fp16";
+  TRACEPICK_EXPECT_THROWS_MESSAGE(RunEvaluate(evaluate, out, err, false), std::invalid_argument, "'fp16'");
+
+  // No model given: the shipped ones (issue #5's contract), here in bfloat16.
   evaluate.suction_model.clear();
   evaluate.grasp_model.clear();
-  TRACEPICK_EXPECT_THROWS_MESSAGE(RunEvaluate(evaluate, out, err, false), std::runtime_error, "no model to evaluate");
+  evaluate.precision = "bf16";
+  evaluate.overlays = 0;
+  std::ostringstream shipped_err;
+  ASSERT_EQ(RunEvaluate(evaluate, out, shipped_err, false), 0) << shipped_err.str();
+  EXPECT_NE(shipped_err.str().find("the shipped models"), std::string::npos) << shipped_err.str();
+  EXPECT_NE(shipped_err.str().find("fcn/grasp.pt"), std::string::npos) << shipped_err.str();
 }
 
 TEST(FcnCommandsTest, HelpWorksForBothSubcommands) {

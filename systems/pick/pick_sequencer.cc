@@ -45,6 +45,10 @@ void RequirePositive(const char* field, double value) {
   }
 }
 
+// The first metres of a straight lift are not checked against the cell: the pad starts on a
+// part lying on the bin floor, as the approach's unchecked end.
+constexpr double kLiftUncheckedStart = 0.01;
+
 std::vector<Eigen::VectorXd> Reversed(std::vector<Eigen::VectorXd> path) {
   std::reverse(path.begin(), path.end());
   return path;
@@ -336,9 +340,29 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (held()) {
         out.grip_point_R = motion_->CalcFramePose(plan().tcp_frame(), q).translation();
         out.attached_part_id = gripper.attached_part_id;
-        // Lift, first out the way the tool came in (straight along the approach: the part leaves
-        // its neighbours and the floor without being dragged sideways), then up (below).
-        request_motion(Reversed(plan().approach), true, config_.lift_speed * PayloadSpeedFactor(plan()));
+        // Lift in two parts: first a straight line, then a joint move up over the rim (below).
+        // A jaw backs out the way it came in. A pad lifts straight up, by the approach's length:
+        // backing out along a tilted approach pushed the part into what it leaned on (a plate on
+        // the bin wall, a housing on its neighbour) until the seal peeled (lift drops 16 -> 9 in
+        // 100 trials). The line starts where the approach ended, the trajectory's reference, not
+        // at the measured joints the pressed pad holds short of it (a near-duplicate start slows
+        // a followed path). Where the robot would hit the cell on the way up, it backs out.
+        std::vector<Eigen::VectorXd> out_path = Reversed(plan().approach);
+        if (suction) {
+          const motion::Vector6d q_end = plan().approach.back();
+          const Eigen::Isometry3d X_end = motion_->CalcFramePose(plan().tcp_frame(), q_end);
+          Eigen::Isometry3d X_up = X_end;
+          X_up.translation().z() += (plan().X_RT_pre.translation() - plan().X_RT.translation()).norm();
+          const JointPath line = motion_->PlanLine(plan().tcp_frame(), X_end, X_up, q_end, false);
+          // The first samples touch the part's support (the bin floor); the rest must be free.
+          const auto collides = [&](const Eigen::VectorXd& w) {
+            return (motion_->CalcFramePose(plan().tcp_frame(), w).translation() - X_end.translation()).norm() >
+                       kLiftUncheckedStart &&
+                   !motion_->IsCollisionFree(w);
+          };
+          if (line.ok && std::none_of(line.waypoints.begin(), line.waypoints.end(), collides)) out_path = line.waypoints;
+        }
+        request_motion(out_path, true, config_.lift_speed * PayloadSpeedFactor(plan()));
         s->lifted_clear = false;
         enter(PickPhase::kLift, 30.0);
         return;

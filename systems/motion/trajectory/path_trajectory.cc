@@ -50,6 +50,12 @@ double MaxAbsQuadratic(double p0, double pm, double p1) {
 
 }  // namespace
 
+// Consecutive waypoints closer than this (rad, joint-space chord; <= 0.13 mm at the UR10's reach)
+// are one: such a sample adds no geometry, but the Hermite piece through it bends the curve
+// within that length, and the path-speed bound sqrt(a / 2 |q''|) would crawl along the whole path
+// (a start reference 1e-7 rad from the first IK sample made a 4 cm lift take 52 s).
+constexpr double kMergeDistance = 1e-4;
+
 PathTrajectory::PathTrajectory(const std::vector<Eigen::VectorXd>& waypoints, const KinematicLimits& limits) {
   limits.Validate();
   if (waypoints.empty()) throw std::logic_error("PathTrajectory: the waypoint list is empty");
@@ -62,8 +68,14 @@ PathTrajectory::PathTrajectory(const std::vector<Eigen::VectorXd>& waypoints, co
                              " joints but the limits have " + std::to_string(n));
     }
     if (!q.allFinite()) throw std::logic_error("PathTrajectory: waypoint " + std::to_string(k) + " is not finite");
-    if (merged.empty() || (q - merged.back()).norm() > 0.0) merged.push_back(q);
+    if (merged.empty() || (q - merged.back()).norm() > kMergeDistance) {
+      merged.push_back(q);
+    } else if (k + 1 == waypoints.size() && merged.size() > 1) {
+      merged.back() = q;  // the end stays exact: the near one before it goes
+    }
   }
+  // A last waypoint near the first (and nothing between) is still a motion, if a tiny one.
+  if (merged.size() == 1 && (waypoints.back() - merged.front()).norm() > 0.0) merged.push_back(waypoints.back());
   const int m = static_cast<int>(merged.size());
   points_.resize(n, m);
   for (int k = 0; k < m; ++k) points_.col(k) = merged[k];

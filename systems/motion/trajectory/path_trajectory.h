@@ -31,7 +31,8 @@ class PathTrajectory {
  public:
   /// Throws std::logic_error for fewer than one waypoint, waypoints of different sizes or a size
   /// that differs from the limits', non-finite entries, or invalid limits (KinematicLimits::
-  /// Validate). Repeated consecutive waypoints are merged; a single (or all-equal) waypoint gives a
+  /// Validate). Consecutive waypoints within 1e-4 rad (joint-space chord) of each other are merged,
+  /// keeping the first and the last exactly; a single (or all-equal) waypoint gives a
   /// zero-duration trajectory at rest there.
   PathTrajectory(const std::vector<Eigen::VectorXd>& waypoints, const KinematicLimits& limits);
 

@@ -109,6 +109,30 @@ TEST(PathTrajectoryTest, OneOrRepeatedWaypointsRestThere) {
   EXPECT_EQ(trajectory.Sample(0.1).times.size(), 1);
 }
 
+TEST(PathTrajectoryTest, ANearDuplicateWaypointDoesNotSlowThePath) {
+  // A straight 0.1 rad line in 20 samples, once as it is and once with the start repeated 1e-7
+  // rad off (the trajectory block prepends its reference, which can sit that close to the first
+  // IK sample): both take the same time, and both end exactly at the last sample.
+  std::vector<Eigen::VectorXd> line;
+  for (int k = 0; k <= 20; ++k) line.push_back(Eigen::VectorXd::Constant(6, 0.3 + 0.005 * k));
+  std::vector<Eigen::VectorXd> near = line;
+  near.insert(near.begin() + 1, line.front() + Eigen::VectorXd::Constant(6, 1e-7));
+  const PathTrajectory plain(line, Ur10Limits()), repeated(near, Ur10Limits());
+  EXPECT_GT(plain.duration(), 0.05);
+  EXPECT_NEAR(repeated.duration(), plain.duration(), 1e-9);
+  EXPECT_EQ(repeated.Evaluate(repeated.duration()).position, line.back());
+  EXPECT_EQ(repeated.Evaluate(0.0).position, line.front());
+  // A near last sample goes, the last one stays.
+  std::vector<Eigen::VectorXd> near_end = line;
+  near_end.insert(near_end.end() - 1, line.back() - Eigen::VectorXd::Constant(6, 1e-7));
+  const PathTrajectory end(near_end, Ur10Limits());
+  EXPECT_NEAR(end.duration(), plain.duration(), 1e-9);
+  EXPECT_EQ(end.Evaluate(end.duration()).position, line.back());
+  // Two waypoints closer than the merge distance are still a (tiny) motion to the last one.
+  const PathTrajectory tiny({line.front(), line.front() + Eigen::VectorXd::Constant(6, 1e-8)}, Ur10Limits());
+  EXPECT_EQ(tiny.Evaluate(tiny.duration()).position, line.front() + Eigen::VectorXd::Constant(6, 1e-8));
+}
+
 TEST(PathTrajectoryTest, RejectsBadInput) {
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   TRACEPICK_EXPECT_THROWS_MESSAGE(PathTrajectory({}, Ur10Limits()), std::logic_error, "waypoint list is empty");

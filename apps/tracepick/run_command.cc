@@ -28,7 +28,11 @@
 #include "tracepick/plants/bullet/cell_config.h"
 #include "tracepick/plants/hardware/hardware_plant.h"
 #include "tracepick/plants/hardware/overdue_step_hold.h"
+#include "tracepick/plants/hardware/depth_replay.h"
+#include "tracepick/plants/hardware/port_log.h"
 #include "tracepick/plants/hardware/port_recorder.h"
+#include "tracepick/plants/hardware/recorded_cell.h"
+#include "tracepick/plants/hardware/ur_robot_driver.h"
 #include "tracepick/plants/parts/part_catalogue.h"
 #include "tracepick/plants/plant_ports.h"
 #include "tracepick/systems/analysis/simulator.h"
@@ -121,7 +125,8 @@ class CycleOutput {
 
 int RunBullet(const RunOptions& options, std::ostream& out) {
   if (!options.record.empty())
-    throw std::invalid_argument("--record: only with --plant hardware (it logs the hardware plant's measured ports)");
+    throw std::invalid_argument("--record: only with --plant hardware or replay (it logs the hardware plant's ports)");
+  if (!options.record_in.empty()) throw std::invalid_argument("--record-in: only with --plant replay");
   diagrams::PickSimulationConfig config =
       options.config.empty() ? diagrams::PickSimulationConfig{} : diagrams::LoadPickSimulationConfig(options.config);
   if (!options.policy.empty()) config.policy = diagrams::ParseProposerPolicy(options.policy);
@@ -170,6 +175,7 @@ class InterruptHandlers {
 
 int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err) {
   if (options.config.empty()) throw std::invalid_argument("--config: --plant hardware needs the cell's cell.yaml");
+  if (!options.record_in.empty()) throw std::invalid_argument("--record-in: only with --plant replay");
   const hardware::CellHardwareConfig cell = hardware::LoadCellConfig(options.config);
   diagrams::PickSimulationConfig pick =
       cell.pick_config.empty() ? diagrams::PickSimulationConfig{} : diagrams::LoadPickSimulationConfig(cell.pick_config);
@@ -189,6 +195,7 @@ int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err)
   run_options.cycles = options.cycles;
   run_options.duration = options.duration;
   run_options.record = options.record;
+  run_options.cell_geometry = cell.geometry;
   if (!options.record.empty()) {
     std::ofstream probe(options.record, std::ios::trunc);  // fail now, not after connecting
     if (!probe) throw std::runtime_error("--record: cannot open '" + options.record + "' for writing");
@@ -196,6 +203,25 @@ int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err)
   const InterruptHandlers handlers;
   run_options.interrupt = &g_interrupted;
   hardware::HardwareDrivers drivers = hardware::ConnectHardwareDrivers(cell);
+  if (cell.home_q) {
+    // The arm starts wherever the operator left it: one movej to home, so the pick diagram's
+    // streamed targets start next to where they are planned from.
+    auto* ur = dynamic_cast<hardware::UrRobotDriver*>(drivers.robot.get());
+    if (!ur) throw std::logic_error("robot.home: the robot driver is not a UR driver");
+    out << "moving to robot.home with movej at " << 100 * cell.movej_speed << " % of the " << cell.joint_limits
+        << " limits\n";
+    out.flush();
+    try {
+      ur->MoveJ(*cell.home_q, cell.movej_speed, &g_interrupted);
+    } catch (const std::runtime_error& e) {
+      if (g_interrupted) {
+        err << "tracepick run: interrupted during the movej to robot.home; the arm was stopped\n";
+        return 130;
+      }
+      err << "tracepick run: fault during the movej to robot.home: " << e.what() << "\n";
+      return 1;
+    }
+  }
   HardwarePickRun run(pick, cell.joint_limits, std::move(drivers), pen, run_options);
   const HardwareRunResult result = run.Run([&](const diagrams::PickTrialRecord& r) {
     output.Add(r);
@@ -215,6 +241,74 @@ int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err)
   return 0;
 }
 
+// The pick diagram on a recorded hardware run: the cell.yaml of that run (pick config, limits,
+// geometry, camera and pen replays), the log as robot and gripper.
+int RunReplay(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.config.empty()) throw std::invalid_argument("--config: --plant replay needs the recorded run's cell.yaml");
+  if (options.record_in.empty()) throw std::invalid_argument("--record-in: --plant replay needs the run's --record log");
+  if (!(options.tolerance >= 0)) throw std::invalid_argument("--tolerance: must be >= 0");
+  const hardware::CellHardwareConfig cell = hardware::LoadCellConfig(options.config);
+  diagrams::PickSimulationConfig pick =
+      cell.pick_config.empty() ? diagrams::PickSimulationConfig{} : diagrams::LoadPickSimulationConfig(cell.pick_config);
+  if (!options.policy.empty()) pick.policy = diagrams::ParseProposerPolicy(options.policy);
+  pick.Validate();
+  if (cell.tracepen.source != "replay")
+    throw std::invalid_argument(options.config + ": tracepen.source is " + cell.tracepen.source +
+                                ": a replay needs the run's pen recording (tracepen: {source: replay, replay: FILE})");
+  auto recorded = std::make_shared<hardware::RecordedCell>(hardware::LoadPortLog(options.record_in),
+                                                           cell.plant.control_period, options.tolerance);
+  if (!options.record.empty()) {
+    // The replay's own log (to diff with the recording), never appended to the one replayed.
+    if (fs::exists(options.record) && fs::equivalent(options.record, options.record_in))
+      throw std::invalid_argument("--record: '" + options.record + "' is the --record-in log being replayed");
+    std::ofstream probe(options.record, std::ios::trunc);
+    if (!probe) throw std::runtime_error("--record: cannot open '" + options.record + "' for writing");
+  }
+  if (!recorded->divergence().commands_recorded)
+    err << "tracepick run: " << options.record_in << " has no commands (format 1): divergence is not checked\n";
+  hardware::HardwareDrivers drivers;
+  drivers.options = cell.plant;
+  drivers.options.robot_cycles_itself = false;  // lock-step on the log
+  drivers.robot = recorded;
+  drivers.gripper = recorded;
+  if (cell.camera_type == "replay") drivers.camera = std::make_shared<hardware::DepthReplaySource>(cell.camera_replay);
+  HardwareRunOptions run_options;
+  run_options.cycles = options.cycles;
+  // The log's end ends the replay (a diverged diagram may not finish its cycles in it).
+  run_options.duration = options.duration > 0 ? std::min(options.duration, recorded->end_time()) : recorded->end_time();
+  run_options.record = options.record;
+  run_options.cell_geometry = cell.geometry;
+  run_options.before_step = [recorded](double t) { recorded->BeginStep(t); };
+  CycleOutput output(options.out, diagrams::to_string(pick.policy), 0);
+  auto pen = std::make_shared<const hardware::PenSourceFactory>(cell.tracepen);
+  HardwarePickRun run(pick, cell.joint_limits, std::move(drivers), pen, run_options);
+  const HardwareRunResult result = run.Run([&](const diagrams::PickTrialRecord& r) {
+    output.Add(r);
+    out << CycleLine(r) << "\n";
+  });
+  output.Finish();
+  const hardware::ReplayDivergence d = recorded->divergence();
+  std::string report = options.divergence;
+  if (report.empty() && !options.out.empty()) report = (fs::path(options.out) / "divergence.json").string();
+  if (!report.empty()) WriteTextFile(report, d.ToJson() + "\n");
+  if (result.fault.active && result.fault.source != "run")
+    out << "replay: the recorded run's fault (" << result.fault.source << "): " << result.fault.message << "\n";
+  if (d.joint_diverged) {
+    out << "replay: joint commands diverged at t = " << d.joint_time << " s: joint " << d.joint << " by "
+        << d.joint_magnitude << " rad (recorded " << d.joint_recorded << ", replayed " << d.joint_replayed << "), "
+        << d.joint_diverged_steps << " of " << d.compared << " steps, at most " << d.max_joint_magnitude << " rad\n";
+  }
+  if (d.gripper_diverged) {
+    out << "replay: gripper goal diverged at t = " << d.gripper_time << " s: " << d.gripper_field << " recorded "
+        << d.gripper_recorded << ", replayed " << d.gripper_replayed << "\n";
+  }
+  if (!d.commands_recorded)
+    out << "replay: the log has no commands (format 1): nothing compared\n";
+  else if (!d.diverged())
+    out << "replay: the commands match the recording over " << d.compared << " steps\n";
+  return d.diverged() ? 3 : 0;
+}
+
 }  // namespace
 
 struct HardwarePickRun::Cycle {
@@ -232,8 +326,7 @@ HardwarePickRun::HardwarePickRun(diagrams::PickSimulationConfig pick, const std:
   if (!drivers_.robot) throw std::invalid_argument("HardwarePickRun: no robot driver");
   if (!pen_) throw std::invalid_argument("HardwarePickRun: no pen source");
   if (options_.cycles < 1) throw std::invalid_argument("--cycles: " + std::to_string(options_.cycles) + " must be >= 1");
-  // cell.yaml has no cell geometry yet: the planner takes the simulated cell's table and bin.
-  const bullet::CellConfig cell;
+  const bullet::CellConfig& cell = options_.cell_geometry;
   const std::string urdf =
       drivers_.options.urdf_path.empty() ? motion::FindModelFile("ur10/ur10.urdf") : drivers_.options.urdf_path;
   const motion::RobotModel model = motion::RobotModel::FromUrdfFile(urdf);
@@ -282,6 +375,9 @@ std::unique_ptr<HardwarePickRun::Cycle> HardwarePickRun::BuildCycle(const Eigen:
         b.Connect(p->GetOutputPort(port), recorder->GetInputPort(port));
       for (const char* port : {names::kJointPositionCommand, names::kJointVelocityCommand, names::kGripperCommand})
         b.ExportInput(p->GetInputPort(port), port);
+      // The diagram's commands too, so a replay can compare its own (RecordedCell).
+      for (const char* port : {names::kJointPositionCommand, names::kGripperCommand})
+        b.ConnectInput(port, recorder->GetInputPort(port));
       for (const char* port : {names::kJointPosition, names::kJointVelocity, names::kGripperState, names::kXRTcp,
                                names::kXRTcpS, names::kXRTcpC, names::kCameraFrame, "fault"})
         b.ExportOutput(p->GetOutputPort(port), port);
@@ -424,9 +520,11 @@ HardwareRunResult HardwarePickRun::Run(const std::function<void(const diagrams::
 
 CLI::App* AddRunCommand(CLI::App* parent, RunOptions* options) {
   CLI::App* app = parent->add_subcommand(
-      "run", "Run the pick diagram on one cell: the simulated one (--plant bullet) or the real one (--plant hardware)");
-  app->add_option("--plant", options->plant, "bullet (simulation) or hardware (the cell in --config)")
-      ->check(CLI::IsMember({"bullet", "hardware"}));
+      "run", "Run the pick diagram on one cell: the simulated one (--plant bullet), the real one (--plant hardware) "
+             "or a recorded run of the real one (--plant replay)");
+  app->add_option("--plant", options->plant,
+                  "bullet (simulation), hardware (the cell in --config) or replay (a --record-in log of a hardware run)")
+      ->check(CLI::IsMember({"bullet", "hardware", "replay"}));
   app->add_option("--config", options->config,
                   "hardware: the cell.yaml (required); bullet: a simulate config YAML (default: the thesis scenario)")
       ->type_name("FILE");
@@ -435,7 +533,15 @@ CLI::App* AddRunCommand(CLI::App* parent, RunOptions* options) {
   app->add_option("--cycles", options->cycles, "Pick cycles to run")->check(CLI::Range(1, 1000000));
   app->add_option("--duration", options->duration, "Hard limit of simulated / real seconds (0: none)")
       ->check(CLI::NonNegativeNumber);
-  app->add_option("--record", options->record, "hardware: log the measured ports as JSON lines")->type_name("FILE.jsonl");
+  app->add_option("--record", options->record, "hardware / replay: log the measured ports and the commands as JSON lines")
+      ->type_name("FILE.jsonl");
+  app->add_option("--record-in", options->record_in, "replay: the --record log of the hardware run to replay")
+      ->type_name("FILE.jsonl");
+  app->add_option("--divergence", options->divergence,
+                  "replay: write where the commands diverge from the recording (default: DIR/divergence.json with --out)")
+      ->type_name("FILE.json");
+  app->add_option("--tolerance", options->tolerance, "replay: rad a joint command may differ from the recorded one")
+      ->check(CLI::NonNegativeNumber);
   app->add_option("--out", options->out, "Write DIR/trials.jsonl (one line per cycle) and DIR/summary.json")
       ->type_name("DIR");
   app->add_option("--seed", options->seed, "bullet: base seed (cycle i runs trial i of tracepick simulate)");
@@ -446,7 +552,8 @@ int RunRun(const RunOptions& options, std::ostream& out, std::ostream& err) {
   if (options.cycles < 1) throw std::invalid_argument("--cycles: " + std::to_string(options.cycles) + " must be >= 1");
   if (options.plant == "bullet") return RunBullet(options, out);
   if (options.plant == "hardware") return RunHardware(options, out, err);
-  throw std::invalid_argument("--plant: '" + options.plant + "' is not bullet or hardware");
+  if (options.plant == "replay") return RunReplay(options, out, err);
+  throw std::invalid_argument("--plant: '" + options.plant + "' is not bullet, hardware or replay");
 }
 
 }  // namespace tracepick::apps

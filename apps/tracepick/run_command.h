@@ -11,6 +11,7 @@
 #include "tracepick/diagrams/pick_diagram.h"
 #include "tracepick/diagrams/pick_simulation_config.h"
 #include "tracepick/diagrams/pick_trial_record.h"
+#include "tracepick/plants/bullet/cell_config.h"
 #include "tracepick/plants/hardware/cell_config_yaml.h"
 #include "tracepick/plants/hardware/hardware_fault.h"
 #include "tracepick/plants/hardware/tracepen_config.h"
@@ -22,31 +23,38 @@ class App;
 namespace tracepick::apps {
 
 struct RunOptions {
-  std::string plant{"bullet"};  ///< bullet | hardware
+  std::string plant{"bullet"};  ///< bullet | hardware | replay
   std::string config;           ///< hardware: cell.yaml (required); bullet: simulate config ("" = default)
   std::string policy;           ///< fcn | pen | analytic ("" = the pick config's)
   int cycles{1};
   double duration{0.0};         ///< s of simulated / real time; <= 0: no limit
-  std::string record;           ///< hardware: port recorder JSON lines
+  std::string record;           ///< hardware / replay: port recorder JSON lines (port_log.h)
   std::string out;              ///< DIR/trials.jsonl + DIR/summary.json ("" = none)
   std::uint64_t seed{1};        ///< bullet: the scene / operator seed (cycle i = trial i)
+  std::string record_in;        ///< replay: the --record log of the hardware run to replay
+  std::string divergence;       ///< replay: the divergence report JSON ("" = DIR/divergence.json with --out, else none)
+  double tolerance{1e-9};       ///< replay: rad a joint command may differ from the recorded one
 };
 
 /// Adds `run`: the pick diagram on one cell, cycle after cycle: `--plant bullet` in the
 /// simulated cell (PickSimulation's scene and operator), `--plant hardware --config cell.yaml`
 /// on the real one (HardwarePickRun).
 CLI::App* AddRunCommand(CLI::App* parent, RunOptions* options);
+/// `--plant replay --config cell.yaml --record-in LOG`: the same pick diagram on a recorded
+/// hardware run (hardware::RecordedCell: the log's measured ports, the cell's depth and pen
+/// replays), reporting where its commands diverge from the recorded ones.
+///
 /// Runs it; one line per cycle on `out`. Returns 0 when the cycles ran (or --duration passed),
 /// 1 when a hardware fault latched (printed on `err`), 130 when SIGINT / SIGTERM ended a
-/// hardware run (the arm stopped first). Throws for bad options or config, before
-/// anything connects or moves.
+/// hardware run (the arm stopped first), 3 when a replay's commands diverged from the
+/// recording. Throws for bad options or config, before anything connects or moves.
 int RunRun(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 /// How HardwarePickRun runs.
 struct HardwareRunOptions {
   int cycles{1};
   double duration{0.0};  ///< s of plant time from the start; <= 0: no limit
-  std::string record;    ///< PortRecorder log of the plant's measured ports ("" = none)
+  std::string record;    ///< PortRecorder log of the plant's ports and the diagram's commands ("" = none)
   /// Called before every control step with the time the step starts at. Set: lock-step (tests
   /// let the fake controller answer here; no wall clock). Empty: real time, paced by the
   /// robot's state packages (driver cycled by the plant), or by the wall clock with a driver on
@@ -58,6 +66,9 @@ struct HardwareRunOptions {
   /// Real time: s a diagram step may hold the robot at its last target before the watchdogs may
   /// judge it (hardware::OverdueStepHold).
   double max_step_hold{1.0};
+  /// The cell's geometry for the motion planner (table, bin: cell.yaml's `cell:` section); the
+  /// default is the simulated cell's layout.
+  bullet::CellConfig cell_geometry;
 };
 
 /// What a hardware run did.
@@ -76,8 +87,7 @@ struct HardwareRunResult {
 /// The pick diagram (BuildPickDiagram) on connected hardware drivers, one diagram per cycle (the
 /// sequencer runs one cycle; the drivers, the pen stream and the recording go on across cycles,
 /// and plant time continues so a pen recording replays on). The motion planner's obstacles are
-/// the table and bin of bullet::CellConfig{} (the simulated cell's layout), its limits the
-/// cell's named set. At the end of the run (cycles done, --duration passed, fault) the robot
+/// the table and bin of options.cell_geometry, its limits the cell's named set. At the end of the run (cycles done, --duration passed, fault) the robot
 /// driver latches a stop ("run" fault unless another came first), so nothing moves afterwards.
 class HardwarePickRun {
  public:

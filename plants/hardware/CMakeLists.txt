@@ -26,7 +26,9 @@ add_library(tracepick_hardware
   hardware_plant.cc
   port_recorder.cc
   tracepen_config.cc
-  overdue_step_hold.cc)
+  overdue_step_hold.cc
+  port_log.cc
+  recorded_cell.cc)
 add_library(tracepick::hardware ALIAS tracepick_hardware)
 target_link_libraries(tracepick_hardware PUBLIC tracepick PRIVATE PkgConfig::MODBUS PkgConfig::ARAVIS yaml-cpp
   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

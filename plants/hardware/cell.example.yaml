@@ -13,8 +13,10 @@ robot:
   stop_deceleration: 2.0       # rad/s^2 for stopj
   lookahead_time: 0.1          # servoj
   servo_gain: 300              # servoj
-  double_register_base: 24     # targets in input_double_register_24..29 (0-23: fieldbus/PLC on e-Series)
-  sequence_register: 24        # input_int_register_24: command sequence, -1 = stop
+  double_register_base: 24     # targets in input_double_register_24..29, movej v/a in 30/31 (0-23: fieldbus/PLC on e-Series)
+  sequence_register: 24        # input_int_register_24: command sequence, -1 = stop; 25: mode (0 servo, k > 0 movej k)
+  # home: [2.12, -1.5708, 1.5708, 4.7124, -1.5708, 0.0]   # rad: tracepick run moves here with movej first
+  movej_speed: 0.25            # that movej at 25 % of the joint_limits' velocity and acceleration
   background_cycle: false      # false: the plant cycles the driver, one target per state package
                                # (tracepick run needs this); true: the driver cycles on its own thread
 gripper:
@@ -51,4 +53,8 @@ tracepen:                      # the pick diagram's pen source (tracepick run)
   timeout: 0.1                 # s without a sample -> tracking invalid
   poll_period: 0.005           # udp: s between receiver polls
   # replay: recordings/pen1.csv   # replay only: CSV or JSON lines (systems/tracepen/replay_pen_source.h)
+cell:                          # the planner's collision model (default: the simulated cell's layout)
+  table: {size: [2.0, 2.0, 0.05], centre_xy: [0.3, 0.0]}          # m; top face at z = 0 of R
+  bin: {inner_size: [0.6, 0.4, 0.2], wall_thickness: 0.01, position: [0.75, 0.0, 0.01], rpy: [0, 0, 0]}
+                               # position: centre of the inner floor in R (m); rpy: rad
 # pick_config: pick.yaml       # sequencer / planner / policy / models: the `tracepick simulate` config format

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -34,7 +35,7 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
     throw std::invalid_argument(source + ": " + e.what());
   }
   CellHardwareConfig c;
-  r.Keys(root, "", {"control_period", "camera_period", "urdf", "robot", "gripper", "camera", "tracepen", "pick_config"});
+  r.Keys(root, "", {"control_period", "camera_period", "urdf", "robot", "gripper", "camera", "tracepen", "pick_config", "cell"});
   r.Get(root, "control_period", "cell", &c.plant.control_period);
   r.Positive(c.plant.control_period, "control_period");
   r.Get(root, "camera_period", "cell", &c.plant.camera_period);
@@ -46,7 +47,7 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
   r.Keys(robot, "robot",
          {"host", "rtde_port", "secondary_port", "joint_limits", "missed_state_cycles", "command_timeout",
           "stop_deceleration", "lookahead_time", "servo_gain", "workspace", "background_cycle", "state_wait",
-          "double_register_base", "sequence_register"});
+          "double_register_base", "sequence_register", "home", "movej_speed"});
   // Required: the driver's default (127.0.0.1) must never stand in for a forgotten robot address.
   if (!robot["host"]) r.Fail("robot.host", "missing (the robot controller's address)");
   r.Get(robot, "host", "robot", &c.robot.host);
@@ -79,10 +80,35 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
   } catch (const std::invalid_argument&) {
     throw;
   }
+  if (const YAML::Node home = robot["home"]) {
+    std::vector<double> q;
+    try {
+      q = home.as<std::vector<double>>();
+    } catch (const YAML::Exception&) {
+      r.Fail("robot.home", "expected 6 joint positions in rad, got '" + YAML::Dump(home) + "'");
+    }
+    if (q.size() != 6) r.Fail("robot.home", "expected 6 joint positions in rad, got " + std::to_string(q.size()));
+    plants::ArmVector h;
+    for (int i = 0; i < 6; ++i) {
+      if (!std::isfinite(q[static_cast<std::size_t>(i)])) r.Fail("robot.home", "joint " + std::to_string(i) + " is not finite");
+      h[i] = q[static_cast<std::size_t>(i)];
+    }
+    c.home_q = h;
+  }
+  r.Get(robot, "movej_speed", "robot", &c.movej_speed);
+  if (!(c.movej_speed > 0 && c.movej_speed <= 1))
+    r.Fail("robot.movej_speed", std::to_string(c.movej_speed) + " is outside (0, 1] (a fraction of the joint limits)");
   if (const YAML::Node ws = robot["workspace"]) {
     r.Keys(ws, "robot.workspace", {"min", "max"});
     if (ws["min"]) c.robot.limits.workspace_min = r.Vec3(ws["min"], "robot.workspace.min");
     if (ws["max"]) c.robot.limits.workspace_max = r.Vec3(ws["max"], "robot.workspace.max");
+  }
+  if (c.home_q) {
+    for (int i = 0; i < 6; ++i)
+      if ((*c.home_q)[i] < c.robot.limits.q_min[i] || (*c.home_q)[i] > c.robot.limits.q_max[i])
+        r.Fail("robot.home", "joint " + std::to_string(i) + " = " + std::to_string((*c.home_q)[i]) + " rad is outside the " +
+                                 c.joint_limits + " limits [" + std::to_string(c.robot.limits.q_min[i]) + ", " +
+                                 std::to_string(c.robot.limits.q_max[i]) + "]");
   }
   try {
     c.robot.limits.Validate();
@@ -193,6 +219,43 @@ CellHardwareConfig ParseCellConfig(const std::string& text, const std::string& s
       r.Fail("tracepen.calibration", "missing (the X_RP JSON of `tracepick calibrate tracepen`)");
     resolve(&t.replay);
     resolve(&t.calibration);
+  }
+  if (const YAML::Node cell = root["cell"]) {
+    // Each value replaces the simulated cell's default; metres, radians, in R.
+    r.Keys(cell, "cell", {"table", "bin"});
+    bullet::CellConfig& g = c.geometry;
+    c.has_geometry = true;
+    if (const YAML::Node t = cell["table"]) {
+      r.Keys(t, "cell.table", {"size", "centre_xy"});
+      r.GetVec3(t, "size", "cell.table", &g.table.size);
+      if (const YAML::Node xy = t["centre_xy"]) {
+        std::vector<double> v;
+        try {
+          v = xy.as<std::vector<double>>();
+        } catch (const YAML::Exception&) {
+          r.Fail("cell.table.centre_xy", "expected [x, y]");
+        }
+        if (v.size() != 2) r.Fail("cell.table.centre_xy", "expected 2 numbers, got " + std::to_string(v.size()) + " ([x, y])");
+        g.table.centre_xy = Eigen::Vector2d(v[0], v[1]);
+      }
+      for (int i = 0; i < 3; ++i) r.Positive(g.table.size[i], "cell.table.size[" + std::to_string(i) + "]");
+    }
+    if (const YAML::Node b = cell["bin"]) {
+      r.Keys(b, "cell.bin", {"inner_size", "wall_thickness", "position", "rpy"});
+      r.GetVec3(b, "inner_size", "cell.bin", &g.bin.inner_size);
+      r.Get(b, "wall_thickness", "cell.bin", &g.bin.wall_thickness);
+      Eigen::Vector3d p = g.bin.X_RB.translation(), rpy = Eigen::Vector3d::Zero();
+      r.GetVec3(b, "position", "cell.bin", &p);
+      r.GetVec3(b, "rpy", "cell.bin", &rpy);
+      for (int i = 0; i < 3; ++i) {
+        r.Positive(g.bin.inner_size[i], "cell.bin.inner_size[" + std::to_string(i) + "]");
+        if (!std::isfinite(p[i]) || !std::isfinite(rpy[i])) r.Fail("cell.bin", "position / rpy must be finite");
+      }
+      r.Positive(g.bin.wall_thickness, "cell.bin.wall_thickness");
+      // Bin frame B: origin at the centre of the inner floor surface, z up; rpy = roll-pitch-yaw (x-y-z fixed axes).
+      g.bin.X_RB = Eigen::Translation3d(p) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+    }
   }
   r.Get(root, "pick_config", "cell", &c.pick_config);
   resolve(&c.pick_config);

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "tracepick/plants/bullet/cell_config.h"
 #include "tracepick/plants/hardware/hardware_plant.h"
 #include "tracepick/plants/hardware/modbus_gripper.h"
 #include "tracepick/plants/hardware/tracepen_config.h"
@@ -22,6 +23,15 @@ struct CellHardwareConfig {
   std::string camera_replay;                      ///< replay: index YAML (relative to cell.yaml)
   std::string camera_aravis_id;                   ///< aravis: device id (empty: first)
   TracePenConfig tracepen;                        ///< files resolved relative to cell.yaml
+  /// robot.home (rad): `tracepick run` moves there with a movej before the pick diagram
+  /// streams (the arm starts wherever the operator left it); absent: no movej.
+  std::optional<plants::ArmVector> home_q;
+  double movej_speed{0.25};  ///< robot.movej_speed: fraction (0, 1] of the joint limits for that movej
+  /// The cell's geometry for the motion planner's collision model (the `cell:` section: table
+  /// and bin, onto the bullet::CellConfig fields the checker and the ready pose use). Without
+  /// the section: bullet::CellConfig{} (the simulated cell's layout).
+  bullet::CellConfig geometry;
+  bool has_geometry{false};
   /// The pick diagram's settings (the `tracepick simulate` config format: policy, models,
   /// sequencer, planner), resolved relative to cell.yaml; "" = the defaults.
   std::string pick_config;

@@ -2,9 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tracepick/plants/hardware/port_log_json_impl.h"
+
 #include <Eigen/Geometry>
 
 #include "tracepick/plants/hardware/hardware_fault.h"
+#include "tracepick/plants/hardware/port_log.h"
 #include "tracepick/plants/plant_ports.h"
 
 namespace tracepick::hardware {
@@ -20,6 +23,9 @@ PortRecorder::PortRecorder(const std::string& path, double period, bool append) 
   DeclareAbstractInputPort<Eigen::Isometry3d>(names::kXRTcp, Eigen::Isometry3d::Identity());
   DeclareAbstractInputPort<plants::GripperState>(names::kGripperState);
   DeclareAbstractInputPort<HardwareFault>("fault");
+  DeclareVectorInputPort(names::kJointPositionCommand, plants::kArmJointCount, systems::InputPortOptions{false});
+  DeclareAbstractInputPort<plants::GripperCommand>(names::kGripperCommand, plants::GripperCommand{},
+                                                   systems::InputPortOptions{false});
   DeclarePeriodicPublishEvent(period, 0.0, &PortRecorder::Write);
 }
 
@@ -33,11 +39,13 @@ systems::EventStatus PortRecorder::Write(const systems::Context& context) const 
   j[names::kJointPosition] = vec(GetInputPort(names::kJointPosition).Eval(context));
   j[names::kJointVelocity] = vec(GetInputPort(names::kJointVelocity).Eval(context));
   j[names::kXRTcp] = std::vector<double>(X.matrix().data(), X.matrix().data() + 16);
-  j[names::kGripperState] = {{"jaw_width_m", g.jaw_width_m}, {"jaw_force_n", g.jaw_force_n},
-                             {"object_detected", g.object_detected}, {"vacuum_on", g.vacuum_on},
-                             {"sealed", g.sealed}, {"vacuum_level", g.vacuum_level},
-                             {"pad", plants::PadName(g.pad)}};
+  j[names::kGripperState] = internal::GripperStateToJson(g);
   j["fault"] = {{"active", f.active}, {"source", f.source}, {"message", f.message}, {"time", f.time}};
+  const auto& q_cmd = GetInputPort(names::kJointPositionCommand);
+  if (q_cmd.HasValue(context)) j[names::kJointPositionCommand] = vec(q_cmd.Eval(context));
+  const auto& g_cmd = GetInputPort(names::kGripperCommand);
+  if (g_cmd.HasValue(context))
+    j[names::kGripperCommand] = internal::GripperCommandToJson(g_cmd.Eval<plants::GripperCommand>(context));
   std::lock_guard<std::mutex> lock(mutex_);
   *out_ << j.dump() << '\n';
   if (!*out_) return systems::EventStatus::Failed("PortRecorder: writing '" + path_ + "' failed");

@@ -9,14 +9,18 @@
 
 namespace tracepick::hardware {
 
-/// Records the hardware plant's measured ports to a JSON-lines log, one object per `period`:
+/// Records the hardware plant's measured ports, and the diagram's commands to it, to a
+/// JSON-lines log, one object per `period` (the format: port_log.h):
 ///
 ///   {"t": 0.002, "joint_position": [6], "joint_velocity": [6], "X_R_tcp": [16, column-major],
-///    "gripper_state": {...}, "fault": {"active": false, "source": "", "message": "", "time": 0}}
+///    "gripper_state": {...}, "fault": {"active": false, "source": "", "message": "", "time": 0},
+///    "joint_position_command": [6], "gripper_command": {...}}
 ///
-/// Inputs (connect them to the plant outputs of the same names): joint_position,
-/// joint_velocity, X_R_tcp, gripper_state, fault. A replay block can feed a log back to a
-/// simulated diagram; camera frames are not logged (record them with the depth replay format).
+/// Inputs: joint_position, joint_velocity, X_R_tcp, gripper_state, fault (connect them to the
+/// plant outputs of the same names), and joint_position_command, gripper_command (fed from the
+/// same source as the plant's inputs; optional: unconnected, the line has no commands, as in
+/// format 1). RecordedCell replays a log through the same diagram; camera frames are not
+/// logged (record them with the depth replay format).
 /// Throws std::runtime_error naming the path when it cannot be opened.
 class PortRecorder final : public systems::LeafSystem {
  public:

@@ -60,12 +60,15 @@ void UrRobotDriver::Connect() {
   std::vector<std::string> inputs;
   for (int i = 0; i < 6; ++i) inputs.push_back("input_double_register_" + std::to_string(config_.script.double_register_base + i));
   inputs.push_back("input_int_register_" + std::to_string(config_.script.sequence_register));
+  // Appended after the sequence, so fields 0-6 stay targets + sequence.
+  inputs.push_back("input_int_register_" + std::to_string(config_.script.sequence_register + 1));  // mode
+  inputs.push_back("input_double_register_" + std::to_string(config_.script.double_register_base + 6));  // movej v
+  inputs.push_back("input_double_register_" + std::to_string(config_.script.double_register_base + 7));  // movej a
   input_recipe_ = rtde_->SetupInputs(inputs);
-  // Registers first (sequence 0, targets 0), so the program starts from a known value.
+  // Registers first (sequence 0, targets 0, servo mode), so the program starts from known values.
   sequence_ = 0;
-  std::vector<RtdeValue> values(6, 0.0);
-  values.push_back(sequence_);
-  rtde_->SendInputs(input_recipe_, values);
+  movej_status_ = MoveJStatus::kNone;
+  SendRegistersLocked(plants::ArmVector::Zero(), sequence_, 0, 0.0, 0.0);
   rtde_->Start();
   auto first = rtde_->ReceiveOutputs(std::max(config_.io_timeout, 3 * config_.control_period));
   if (!first) throw RtdeError("UR driver: no state package within " + std::to_string(config_.io_timeout) + " s of start");
@@ -91,9 +94,118 @@ void UrRobotDriver::ParseStateLocked(const std::vector<RtdeValue>& values) {
       throw RtdeError("UR driver: state package with a non-finite actual_q/actual_qd of joint " + std::to_string(i));
 }
 
+void UrRobotDriver::SendRegistersLocked(const plants::ArmVector& q, std::int32_t sequence, std::int32_t mode, double v,
+                                        double a) {
+  std::vector<RtdeValue> values;
+  for (int i = 0; i < 6; ++i) values.emplace_back(q[i]);
+  values.emplace_back(sequence);
+  values.emplace_back(mode);
+  values.emplace_back(v);
+  values.emplace_back(a);
+  rtde_->SendInputs(input_recipe_, values);
+}
+
+std::pair<double, double> UrRobotDriver::MoveJSpeeds(double speed_fraction) const {
+  if (!(speed_fraction > 0 && speed_fraction <= 1))
+    throw std::invalid_argument("UR driver: movej speed fraction " + std::to_string(speed_fraction) + " is outside (0, 1]");
+  const double v = speed_fraction * config_.limits.v_max.minCoeff();
+  const double a = speed_fraction * config_.limits.a_max.minCoeff();
+  if (!std::isfinite(a))
+    throw std::invalid_argument("UR driver: movej needs finite acceleration limits (limits.a_max is not finite)");
+  return {v, a};
+}
+
+void UrRobotDriver::StartMoveJ(const plants::ArmVector& q, double speed_fraction) {
+  const auto [v, a] = MoveJSpeeds(speed_fraction);
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(q[i])) throw std::invalid_argument("UR driver: movej target joint " + std::to_string(i) + " is not finite");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!rtde_) throw std::logic_error("UrRobotDriver: StartMoveJ before Connect");
+  if (fault_.active) {
+    movej_status_ = MoveJStatus::kFailed;
+    return;  // no motion until Reset
+  }
+  const RobotLimits& L = config_.limits;
+  for (int i = 0; i < 6; ++i) {
+    if (q[i] < L.q_min[i] || q[i] > L.q_max[i]) {
+      std::ostringstream s;
+      s << "movej refused: joint " << i << " target " << q[i] << " rad is outside [" << L.q_min[i] << ", " << L.q_max[i] << "]";
+      movej_status_ = MoveJStatus::kFailed;
+      LatchLocked("limits", s.str());
+      return;
+    }
+  }
+  if (L.tool_position) {
+    // movej is linear in joint space: sample the tool along that path.
+    const plants::ArmVector q0 = state_.q;
+    constexpr int kSamples = 32;
+    for (int k = 0; k <= kSamples; ++k) {
+      const double s = static_cast<double>(k) / kSamples;
+      const plants::ArmVector qs = q0 + s * (q - q0);
+      const Eigen::Vector3d p = L.tool_position(qs);
+      for (int j = 0; j < 3; ++j) {
+        if (!(p[j] >= L.workspace_min[j] && p[j] <= L.workspace_max[j])) {
+          std::ostringstream m;
+          m << "movej refused: the tool leaves the workspace box at " << 100 * s << " % of the path: axis " << "xyz"[j]
+            << " = " << p[j] << " m is outside [" << L.workspace_min[j] << ", " << L.workspace_max[j] << "]";
+          movej_status_ = MoveJStatus::kFailed;
+          LatchLocked("limits", m.str());
+          return;
+        }
+      }
+    }
+  }
+  // The leading joint's trapezoid (or triangle) time: the deadline is twice that plus 1 s.
+  const double d = (q - state_.q).cwiseAbs().maxCoeff();
+  const double t = d > v * v / a ? d / v + v / a : 2 * std::sqrt(d / a);
+  movej_q_ = q;
+  movej_v_ = v;
+  movej_a_ = a;
+  movej_deadline_ = clock_() + 2 * t + 1.0;
+  movej_id_ = movej_id_ == 0x7FFFFFFF ? 1 : movej_id_ + 1;
+  movej_status_ = MoveJStatus::kMoving;
+  has_command_ = false;  // streaming restarts from where the movej left the arm
+}
+
+MoveJStatus UrRobotDriver::movej_status() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return movej_status_;
+}
+
+void UrRobotDriver::MoveJ(const plants::ArmVector& q, double speed_fraction, const std::atomic<bool>* interrupt) {
+  StartMoveJ(q, speed_fraction);
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (interrupt && interrupt->load()) LatchLocked("interrupted", "the movej was interrupted");
+      if (!background_.joinable()) {
+        try {
+          CycleLocked();
+        } catch (const std::exception& e) {
+          LatchLocked("robot", e.what());
+        }
+      }
+      if (fault_.active) {
+        if (movej_status_ == MoveJStatus::kMoving) movej_status_ = MoveJStatus::kFailed;
+        throw std::runtime_error("UR driver: movej stopped by a fault (" + fault_.source + "): " + fault_.message);
+      }
+      if (movej_status_ == MoveJStatus::kArrived) return;
+      if (movej_status_ != MoveJStatus::kMoving) throw std::logic_error("UR driver: movej neither moving nor arrived");
+    }
+    // Paced by the background thread, or by Cycle's wait for a state package; without either,
+    // one period of sleep keeps this from spinning.
+    if (background_.joinable() || config_.state_wait <= 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(config_.control_period));
+  }
+}
+
 void UrRobotDriver::Command(const plants::ArmVector& q, const plants::ArmVector& qd) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (fault_.active) return;  // no motion until Reset
+  if (movej_status_ == MoveJStatus::kMoving) {
+    LatchLocked("robot", "a streamed target arrived during a movej (wait for the movej to arrive)");
+    return;
+  }
   const double now = clock_();
   (void)qd;  // servoj takes positions only; the feed-forward is implied by the stream
   // Differences are over controller cycles, not the client's clock: the robot takes one
@@ -174,6 +286,31 @@ void UrRobotDriver::CycleLocked() {
     LatchLocked("watchdog", s.str());
     return;
   }
+  if (movej_status_ == MoveJStatus::kMoving) {
+    const bool there = (state_.q - movej_q_).cwiseAbs().maxCoeff() <= config_.movej_tolerance &&
+                       state_.qd.cwiseAbs().maxCoeff() <= config_.movej_rest_speed;
+    if (there) {
+      movej_status_ = MoveJStatus::kArrived;  // the program holds the arm at rest; nothing more to write
+      return;
+    }
+    if (now > movej_deadline_) {
+      std::ostringstream s;
+      s << "movej did not arrive by its deadline (" << movej_deadline_ << " s; joint error "
+        << (state_.q - movej_q_).cwiseAbs().maxCoeff() << " rad)";
+      movej_status_ = MoveJStatus::kFailed;
+      LatchLocked("watchdog", s.str());
+      return;
+    }
+    sequence_ = sequence_ == 0x7FFFFFFF ? 1 : sequence_ + 1;
+    try {
+      SendRegistersLocked(movej_q_, sequence_, movej_id_, movej_v_, movej_a_);
+      q_sent_ = movej_q_;
+    } catch (const std::exception& e) {
+      movej_status_ = MoveJStatus::kFailed;
+      LatchLocked("robot", e.what());
+    }
+    return;
+  }
   if (!has_command_) return;  // the program waits for the first target
   if (now - last_command_time_ > config_.command_timeout) {
     std::ostringstream s;
@@ -182,13 +319,10 @@ void UrRobotDriver::CycleLocked() {
     LatchLocked("watchdog", s.str());
     return;
   }
-  std::vector<RtdeValue> values;
-  for (int i = 0; i < 6; ++i) values.emplace_back(q_target_[i]);
   // Wraps far beyond any run; stays positive (negative means stop).
   sequence_ = sequence_ == 0x7FFFFFFF ? 1 : sequence_ + 1;
-  values.emplace_back(sequence_);
   try {
-    rtde_->SendInputs(input_recipe_, values);
+    SendRegistersLocked(q_target_, sequence_, 0, 0.0, 0.0);
     q_sent_ = q_target_;
     ++sent_cycles_;
   } catch (const std::exception& e) {
@@ -202,6 +336,7 @@ void UrRobotDriver::LatchLocked(const std::string& source, const std::string& me
   fault_.source = source;
   fault_.message = message;
   fault_.time = clock_();
+  if (movej_status_ == MoveJStatus::kMoving) movej_status_ = MoveJStatus::kFailed;
   SendStopLocked();
 }
 
@@ -210,10 +345,7 @@ void UrRobotDriver::SendStopLocked() {
   std::string failures;
   if (rtde_ && rtde_->is_open()) {
     try {
-      std::vector<RtdeValue> values;
-      for (int i = 0; i < 6; ++i) values.emplace_back(q_sent_[i]);
-      values.emplace_back(std::int32_t{-1});
-      rtde_->SendInputs(input_recipe_, values);
+      SendRegistersLocked(q_sent_, -1, 0, 0.0, 0.0);
     } catch (const std::exception& e) {
       failures += std::string("; stop register not sent: ") + e.what();
     }
@@ -239,6 +371,7 @@ void UrRobotDriver::Reset() {
     reconnect = !rtde_ || !rtde_->is_open();
     fault_ = HardwareFault{};
     has_command_ = false;
+    if (movej_status_ == MoveJStatus::kMoving) movej_status_ = MoveJStatus::kFailed;
     missed_cycles_ = 0;
     last_state_time_ = clock_();
     if (!reconnect) {

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "tracepick/plants/hardware/clock.h"
 #include "tracepick/plants/hardware/robot_interface.h"
@@ -25,10 +26,15 @@ struct UrDriverConfig {
   double io_timeout{1.0};           ///< s for RTDE replies
   ServoScriptOptions script;        ///< control_period is overwritten with the one above
   RobotLimits limits;
+  double movej_tolerance{1e-3};     ///< rad: a movej arrived when every joint is this close ...
+  double movej_rest_speed{1e-2};    ///< rad/s: ... and slower than this
 };
 
-/// UR arm over RTDE (state + servo targets in input registers) and the secondary interface (the
-/// servo program, and stopj).
+/// Where a movej (UrRobotDriver::StartMoveJ) stands.
+enum class MoveJStatus { kNone, kMoving, kArrived, kFailed };
+
+/// UR arm over RTDE (state + servo / movej targets in input registers) and the secondary
+/// interface (the motion program of ur_script.h, and stopj).
 ///
 /// Watchdogs (checked every Cycle, with the injected clock): no state package for
 /// `missed_state_cycles` cycles (counted, and by time in case Cycle itself was late), no new
@@ -54,6 +60,30 @@ class UrRobotDriver final : public RobotInterface {
   void Fault(const std::string& source, const std::string& message) override;
   void Reset() override;
 
+  /// Starts a movej (joint-space move of the controller, for long moves the streamed targets
+  /// must not make in one step, e.g. to the cell's home before a run) to `q` at
+  /// `speed_fraction` (0, 1] of the limits: v = fraction x min v_max, a = fraction x min a_max
+  /// (movej's v and a are the leading joint's, so no joint exceeds its limits). Checked before
+  /// anything is written: q within the joint position limits and the tool within the workspace
+  /// box along the joint-space path (sampled); a violation latches a "limits" fault (stop sent)
+  /// and the status is kFailed. Then every Cycle keeps the targets, v, a and a movej number in
+  /// the registers with an advancing sequence (so the program's stall watchdog still guards the
+  /// move), runs the state / safety watchdogs as when streaming, and ends the move when the arm
+  /// is within movej_tolerance and slower than movej_rest_speed (kArrived: nothing more is
+  /// written; the program holds the arm at rest). A fault or stop during it sends stopj, as
+  /// always. A streamed Command during a movej is refused with a fault. Throws
+  /// std::invalid_argument for a fraction outside (0, 1], a non-finite q or acceleration limit.
+  void StartMoveJ(const plants::ArmVector& q, double speed_fraction);
+  MoveJStatus movej_status() const;
+  /// StartMoveJ, then cycles (or, with RunInBackground, waits) until it arrived. Throws
+  /// std::runtime_error naming the fault when one latched (the stop went out), and latches a
+  /// "watchdog" fault and throws when the arm has not arrived within twice the move's profile
+  /// time plus 1 s (clock time). `interrupt` (optional, e.g. set by a SIGINT handler): when set
+  /// during the move, latches an "interrupted" fault (stopj goes out) and throws.
+  void MoveJ(const plants::ArmVector& q, double speed_fraction, const std::atomic<bool>* interrupt = nullptr);
+  /// The v, a a movej at `speed_fraction` gets (rad/s, rad/s^2).
+  std::pair<double, double> MoveJSpeeds(double speed_fraction) const;
+
   /// Cycles on a thread every control period (real clock), until StopBackground or destruction.
   void RunInBackground();
   void StopBackground();
@@ -68,6 +98,7 @@ class UrRobotDriver final : public RobotInterface {
   void LatchLocked(const std::string& source, const std::string& message);
   void SendStopLocked();
   void ParseStateLocked(const std::vector<RtdeValue>& values);
+  void SendRegistersLocked(const plants::ArmVector& q, std::int32_t sequence, std::int32_t mode, double v, double a);
 
   UrDriverConfig config_;
   std::shared_ptr<ScriptSink> script_;
@@ -88,6 +119,11 @@ class UrRobotDriver final : public RobotInterface {
   std::int64_t sent_cycles_ = 0;   // targets sent to the controller so far
   std::int64_t change_cycle_ = 0;  // sent_cycles_ when the target last changed
   std::int32_t sequence_ = 0;
+  MoveJStatus movej_status_ = MoveJStatus::kNone;
+  plants::ArmVector movej_q_{plants::ArmVector::Zero()};
+  double movej_v_ = 0, movej_a_ = 0;
+  double movej_deadline_ = 0;      // clock time
+  std::int32_t movej_id_ = 0;      // the mode register value of the current movej
   int stops_sent_ = 0;
   double first_stop_time_ = -1;
   std::thread background_;

@@ -86,8 +86,45 @@ TEST_F(RunCliTest, ConfigMistakesFailBeforeAnythingConnects) {
   Write("pick.yaml", "sequencer: {view_hight: 0.4}\n");
   TRACEPICK_EXPECT_THROWS_MESSAGE(run("hardware", bad_pick), std::invalid_argument, "view_hight");
   TRACEPICK_EXPECT_THROWS_MESSAGE(run("bullet", "", (dir_ / "ports.jsonl").string()), std::invalid_argument,
-                                  "--record: only with --plant hardware");
+                                  "--record: only with --plant hardware or replay");
   EXPECT_EQ(out.str(), "");  // no cycle ran
+}
+
+TEST_F(RunCliTest, ReplayMistakesFailBeforeAnythingRuns) {
+  std::ostringstream out, err;
+  auto replay = [&](const std::string& config, const std::string& log, const std::string& plant = "replay") {
+    tracepick::apps::RunOptions o;
+    o.plant = plant;
+    o.config = config;
+    o.record_in = log;
+    return tracepick::apps::RunRun(o, out, err);
+  };
+  const std::string cell = Write("cell.yaml", "robot: {host: 192.0.2.1}\ntracepen: {source: replay, replay: p.csv, calibration: c.json}\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay("", "ports.jsonl"), std::invalid_argument,
+                                  "--config: --plant replay needs the recorded run's cell.yaml");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay(cell, ""), std::invalid_argument, "--record-in: --plant replay needs the run's --record log");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay(cell, (dir_ / "none.jsonl").string()), std::runtime_error,
+                                  "none.jsonl: cannot open the port log");
+  const std::string bad = Write("bad.jsonl", "{\"t\": 0}\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay(cell, bad), std::runtime_error, "bad.jsonl:1: missing field 'joint_position'");
+  const std::string line =
+      R"({"t": 0, "joint_position": [0,0,0,0,0,0], "joint_velocity": [0,0,0,0,0,0], "gripper_state": {"jaw_width_m": 0,)"
+      R"( "jaw_force_n": 0, "object_detected": false, "vacuum_on": false, "sealed": false, "vacuum_level": 0, "pad": "L"},)"
+      R"( "fault": {"active": false, "source": "", "message": "", "time": 0}})";
+  const std::string good = Write("good.jsonl", line + "\n");
+  {
+    tracepick::apps::RunOptions o;
+    o.plant = "replay";
+    o.config = cell;
+    o.record_in = good;
+    o.record = good;
+    TRACEPICK_EXPECT_THROWS_MESSAGE(tracepick::apps::RunRun(o, out, err), std::invalid_argument,
+                                    "is the --record-in log being replayed");
+  }
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay("", "x.jsonl", "bullet"), std::invalid_argument, "--record-in: only with --plant replay");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay(cell, "x.jsonl", "hardware"), std::invalid_argument,
+                                  "--record-in: only with --plant replay");
+  EXPECT_EQ(out.str(), "");
 }
 
 }  // namespace

@@ -247,6 +247,11 @@ TEST(CellConfigTest, TheDocumentedExampleParses) {
   EXPECT_EQ(c.tracepen.source, "udp");
   EXPECT_EQ(c.tracepen.port, 5005);
   EXPECT_EQ(c.tracepen.calibration, std::string(TRACEPICK_HW_SOURCE_DIR) + "/pen_calibration.json");
+  EXPECT_FALSE(c.home_q.has_value());  // commented out: its joints depend on the cell
+  EXPECT_DOUBLE_EQ(c.movej_speed, 0.25);
+  EXPECT_TRUE(c.has_geometry);  // the section spells out the simulated cell's layout
+  EXPECT_EQ(c.geometry.bin.X_RB.matrix(), bullet::CellConfig{}.bin.X_RB.matrix());
+  EXPECT_EQ(c.geometry.table.size, bullet::CellConfig{}.table.size);
 }
 
 TEST(CellConfigTest, MistakesNameTheKey) {

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -21,12 +22,17 @@
 #include "tracepick/plants/bullet/cell_config.h"
 #include "tracepick/plants/hardware/depth_replay.h"
 #include "tracepick/plants/hardware/modbus_gripper.h"
+#include "tracepick/plants/hardware/port_log.h"
+#include "tracepick/plants/hardware/recorded_cell.h"
 #include "tracepick/plants/hardware/robot_limits.h"
 #include "tracepick/systems/motion/kinematics/joint_limits.h"
 #include "tracepick/systems/motion/kinematics/kinematic_chain.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 #include "tracepick/systems/motion/kinematics/robot_model.h"
+#include "tracepick/systems/framework/testing/expect_throws.h"
 #include "ur_test_robot.h"
+
+#include <nlohmann/json.hpp>
 
 namespace tracepick::hardware {
 namespace {
@@ -256,32 +262,35 @@ TEST_F(PickOnHardwareTest, AnInterruptStopsTheArmAtOnce) {
 // files saw, not on timing.
 TEST_F(PickOnHardwareTest, TheRunCommandDrivesTheCellOfItsConfigInRealTime) {
   const std::string cell = (dir_ / "cell.yaml").string();
+  // The arm starts away from home (where the operator left it): the run moves it there with a
+  // movej first, which the controller executes at the registers' speed.
+  std::ostringstream home;
+  for (int i = 0; i < 6; ++i) home << (i ? ", " : "") << std::setprecision(17) << home_[i];
   std::ofstream(cell) << "control_period: 0.002\ncamera_period: 0.05\n"
                       << "robot: {host: 127.0.0.1, rtde_port: " << robot_.rtde.port()
                       << ", secondary_port: " << robot_.secondary.port()
-                      << ", joint_limits: ur10_default, background_cycle: false, missed_state_cycles: 50, command_timeout: 0.5}\n"
+                      << ", joint_limits: ur10_default, background_cycle: false, missed_state_cycles: 50, command_timeout: 0.5"
+                      << ", home: [" << home.str() << "], movej_speed: 0.5}\n"
                       << "gripper: {host: 127.0.0.1, port: " << modbus_.port() << ", timeout: 1.0}\n"
                       << "camera: {type: replay, replay: frames.yaml}\n"
                       << "tracepen: {source: replay, replay: pen.csv, calibration: pen.json}\n";
+  ArmVector start = home_;
+  start[0] += 0.4;
+  start[3] -= 0.2;
+  testing::UrTestController controller(&robot_, start);  // the run's driver uses the real clock
+  controller.Run();
   std::atomic<bool> stop{false};
-  std::thread controller([&] {
-    while (!stop && !robot_.rtde.started()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    ArmVector q = home_;
+  std::thread gripper([&] {
     while (!stop) {
-      const std::size_t n = robot_.rtde.input_count();
-      if (n > 1) {
-        const std::vector<RtdeValue> last = robot_.rtde.WaitForInputCount(n, 0.0);
-        if (!last.empty() && std::get<std::int32_t>(last[6]) > 0) q = Targets(last);
-      }
       modbus_.SetInput(102, modbus_.holding(5) == 1 ? 900 : 0);
-      try {
-        robot_.SendState(q);
-      } catch (const std::exception&) {
-        return;  // the client is gone
-      }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   });
+  auto join = [&] {
+    stop = true;
+    gripper.join();
+    controller.Stop();
+  };
   apps::RunOptions options;
   options.plant = "hardware";
   options.config = cell;
@@ -294,13 +303,20 @@ TEST_F(PickOnHardwareTest, TheRunCommandDrivesTheCellOfItsConfigInRealTime) {
   try {
     status = apps::RunRun(options, out, err);
   } catch (...) {
-    stop = true;
-    controller.join();
+    join();
     throw;
   }
-  stop = true;
-  controller.join();
+  join();
   EXPECT_EQ(status, 0) << err.str();
+  EXPECT_NE(out.str().find("moving to robot.home with movej at 50 % of the ur10_default limits"), std::string::npos)
+      << out.str();
+  const auto movejs = controller.movejs();
+  ASSERT_EQ(movejs.size(), 1u);
+  EXPECT_LT((movejs[0].start - start).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((movejs[0].target - home_).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_DOUBLE_EQ(movejs[0].v, 0.5 * Limits().v_max.minCoeff());
+  EXPECT_DOUBLE_EQ(movejs[0].a, 0.5 * Limits().a_max.minCoeff());
+  EXPECT_GE(movejs[0].end_step, 0);  // it arrived before the diagram streamed (else "during a movej")
   EXPECT_NE(out.str().find("stopped: --duration 4 s passed"), std::string::npos) << out.str();
   std::ifstream trials(dir_ / "out" / "trials.jsonl");
   std::string line;
@@ -313,6 +329,127 @@ TEST_F(PickOnHardwareTest, TheRunCommandDrivesTheCellOfItsConfigInRealTime) {
   EXPECT_TRUE(robot_.secondary.WaitFor("def tracepick_servo():"));
   EXPECT_TRUE(robot_.secondary.WaitFor("def tracepick_stop()"));  // the end of the run stops the arm
   EXPECT_FALSE(robot_.rtde.WaitForStopRequest().empty());
+}
+
+// Recording a run on the peers and replaying it through the same pick diagram on the log
+// (RecordedCell): the diagram's commands match the recorded ones step for step; a changed
+// config value (the sequencer's move speed) shows where they part.
+TEST_F(PickOnHardwareTest, AReplayOfTheRecordedRunMatchesAndAChangedSpeedDiverges) {
+  apps::HardwareRunResult recorded;
+  {
+    apps::HardwarePickRun run = MakeRun(Limits(), 1);
+    recorded = run.Run();
+  }
+  ASSERT_FALSE(recorded.fault.active) << recorded.fault.message;
+  ASSERT_EQ(recorded.records.size(), 1u);
+  ASSERT_TRUE(recorded.records[0].success) << recorded.records[0].message;
+  const std::vector<PortLogLine> log = LoadPortLog((dir_ / "ports.jsonl").string());
+  ASSERT_TRUE(log.front().q_command.has_value());  // format 2: the commands are in the log
+  ASSERT_TRUE(log.front().gripper_command.has_value());
+  auto replay = [&](const diagrams::PickSimulationConfig& pick, apps::HardwareRunResult* result) {
+    auto cell = std::make_shared<RecordedCell>(log, kPeriod);
+    HardwareDrivers d;
+    d.options.control_period = kPeriod;
+    d.options.camera_period = 0.05;
+    d.robot = cell;
+    d.gripper = cell;
+    d.camera = std::make_shared<DepthReplaySource>((dir_ / "frames.yaml").string());
+    apps::HardwareRunOptions o;
+    o.cycles = 1;
+    o.duration = cell->end_time();
+    o.before_step = [cell](double t) { cell->BeginStep(t); };
+    apps::HardwarePickRun run(pick, "ur10_default", std::move(d), pen_, o);
+    *result = run.Run();
+    return cell->divergence();
+  };
+  diagrams::PickSimulationConfig pick;
+  pick.policy = diagrams::ProposerPolicy::kPen;  // as recorded (MakeRun)
+  const std::size_t inputs_before = robot_.rtde.input_count();
+  apps::HardwareRunResult same;
+  const ReplayDivergence d = replay(pick, &same);
+  EXPECT_FALSE(d.diverged()) << d.ToJson();
+  EXPECT_EQ(d.compared, recorded.steps);  // every step compared
+  EXPECT_EQ(same.steps, recorded.steps);
+  ASSERT_EQ(same.records.size(), 1u);
+  EXPECT_TRUE(same.records[0].success);
+  EXPECT_EQ(same.records[0].gripper, recorded.records[0].gripper);
+  EXPECT_EQ(same.records[0].phases, recorded.records[0].phases);
+  EXPECT_EQ(robot_.rtde.input_count(), inputs_before);  // the replay moved nothing
+  // A slower move to the ready pose: the commands part at the start of that move.
+  diagrams::PickSimulationConfig slower = pick;
+  slower.sequencer.move_speed = 0.5;
+  apps::HardwareRunResult changed;
+  const ReplayDivergence e = replay(slower, &changed);
+  ASSERT_TRUE(e.joint_diverged) << e.ToJson();
+  EXPECT_GT(e.joint_time, 0.0);
+  EXPECT_LT(e.joint_time, recorded.end_time);
+  EXPECT_GE(e.joint, 0);
+  EXPECT_LT(e.joint, 6);
+  EXPECT_GT(e.joint_magnitude, 1e-9);
+  EXPECT_NEAR(std::abs(e.joint_replayed - e.joint_recorded), e.joint_magnitude, 1e-12);
+  EXPECT_GE(e.max_joint_magnitude, e.joint_magnitude);
+  const nlohmann::json j = nlohmann::json::parse(e.ToJson());
+  EXPECT_TRUE(j["diverged"].get<bool>());
+  EXPECT_EQ(j["joint"]["joint"].get<int>(), e.joint);
+  EXPECT_DOUBLE_EQ(j["joint"]["time"].get<double>(), e.joint_time);
+}
+
+// The same through `tracepick run --plant replay` (the cell.yaml of the run, the log, a
+// report): exit 0 and no divergence for the same config, 3 and the first divergence for a
+// changed speed.
+TEST_F(PickOnHardwareTest, TheRunCommandReplaysARecordedRunAndReportsDivergence) {
+  {
+    apps::HardwarePickRun run = MakeRun(Limits(), 1);
+    ASSERT_FALSE(run.Run().fault.active);
+  }
+  const std::string cell = (dir_ / "cell.yaml").string();
+  const std::string base = "control_period: 0.002\ncamera_period: 0.05\n"
+                           "robot: {host: 192.0.2.1, joint_limits: ur10_default}\n"
+                           "camera: {type: replay, replay: frames.yaml}\n"
+                           "tracepen: {source: replay, replay: pen.csv, calibration: pen.json}\n";
+  std::ofstream(cell) << base;
+  apps::RunOptions options;
+  options.plant = "replay";
+  options.config = cell;
+  options.policy = "pen";
+  options.record_in = (dir_ / "ports.jsonl").string();
+  options.out = (dir_ / "replay").string();
+  std::ostringstream out, err;
+  EXPECT_EQ(apps::RunRun(options, out, err), 0) << out.str() << err.str();
+  EXPECT_NE(out.str().find("cycle 1: picked"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("replay: the commands match the recording"), std::string::npos) << out.str();
+  {
+    std::ifstream in(dir_ / "replay" / "divergence.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_FALSE(j["diverged"].get<bool>());
+    EXPECT_TRUE(j["joint"].is_null());
+    EXPECT_GT(j["compared_steps"].get<int>(), 1000);
+  }
+  std::ofstream(dir_ / "slow.yaml") << "motion: {move_speed: 0.5}\n";
+  std::ofstream(cell) << base << "pick_config: slow.yaml\n";
+  options.divergence = (dir_ / "slow.json").string();
+  std::ostringstream out2, err2;
+  EXPECT_EQ(apps::RunRun(options, out2, err2), 3) << out2.str() << err2.str();
+  EXPECT_NE(out2.str().find("replay: joint commands diverged at t = "), std::string::npos) << out2.str();
+  std::ifstream in(dir_ / "slow.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["diverged"].get<bool>());
+  EXPECT_GT(j["joint"]["magnitude_rad"].get<double>(), 1e-9);
+  // The pen must be a recording to replay.
+  std::ofstream(cell) << "robot: {host: 192.0.2.1}\ntracepen: {source: udp, port: 5005, calibration: pen.json}\n";
+  TRACEPICK_EXPECT_THROWS_MESSAGE(apps::RunRun(options, out2, err2), std::invalid_argument,
+                                  "tracepen.source is udp: a replay needs the run's pen recording");
+}
+
+TEST_F(PickOnHardwareTest, ThePlannerTakesTheCellGeometryOfTheRun) {
+  // A bin to the robot's left: the ready pose (the camera above the bin's rim centre) follows it.
+  apps::HardwareRunOptions o = LockStep(1);
+  o.cell_geometry.bin.X_RB = Eigen::Translation3d(0.2, 0.7, 0.01);
+  apps::HardwarePickRun run(diagrams::PickSimulationConfig{}, "ur10_default", Connect(Limits()), pen_, o);
+  const motion::KinematicChain camera(*model_, "base_link", "tcp_c");
+  const Eigen::Vector3d p = camera.CalcPose(run.setup().sequencer.ready_q).translation();
+  EXPECT_NEAR(p.x(), 0.2, 1e-3);
+  EXPECT_NEAR(p.y(), 0.7, 1e-3);
 }
 
 TEST_F(PickOnHardwareTest, TheRunCommandRefusesADriverOnItsOwnThread) {

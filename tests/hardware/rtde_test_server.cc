@@ -194,7 +194,7 @@ std::vector<std::vector<RtdeValue>> RtdeTestServer::WaitForInput(
 std::vector<std::vector<RtdeValue>> RtdeTestServer::WaitForStopRequest(double timeout_s) {
   return WaitForInput(
       [](const std::vector<RtdeValue>& in) {
-        return in.size() == 7 && std::holds_alternative<std::int32_t>(in[6]) && std::get<std::int32_t>(in[6]) == -1;
+        return in.size() >= 7 && std::holds_alternative<std::int32_t>(in[6]) && std::get<std::int32_t>(in[6]) == -1;
       },
       timeout_s);
 }

@@ -44,14 +44,18 @@ TEST_F(UrRobotDriverTest, ConnectSetsUpRecipesAndSendsTheServoProgram) {
   EXPECT_EQ(robot_.rtde.output_recipe().names,
             (std::vector<std::string>{"timestamp", "actual_q", "actual_qd", "actual_TCP_pose", "robot_mode", "safety_mode"}));
   EXPECT_DOUBLE_EQ(robot_.rtde.output_frequency(), 500.0);
-  EXPECT_EQ(robot_.rtde.input_recipe().names.back(), "input_int_register_0");
+  EXPECT_EQ(robot_.rtde.input_recipe().names,
+            (std::vector<std::string>{"input_double_register_0", "input_double_register_1", "input_double_register_2",
+                                      "input_double_register_3", "input_double_register_4", "input_double_register_5",
+                                      "input_int_register_0", "input_int_register_1", "input_double_register_6",
+                                      "input_double_register_7"}));
   EXPECT_EQ(robot_.rtde.input_recipe().names[5], "input_double_register_5");
   EXPECT_TRUE(robot_.rtde.started());
   ASSERT_TRUE(robot_.secondary.WaitFor("end\n"));
   const std::string script = robot_.secondary.text();
   EXPECT_NE(script.find("def tracepick_servo():"), std::string::npos);
   EXPECT_NE(script.find("read_input_float_register(5)"), std::string::npos);
-  EXPECT_NE(script.find("servoj(q, 0, 0, 0.002, 0.1, 300)"), std::string::npos);
+  EXPECT_NE(script.find("read_input_float_register(5)], 0, 0, 0.002, 0.1, 300)"), std::string::npos);
   EXPECT_NE(script.find("stopj(2)"), std::string::npos);
   EXPECT_EQ(driver_->state().packages, 1u);
   EXPECT_FALSE(driver_->fault().active);
@@ -259,7 +263,7 @@ TEST_F(UrRobotDriverTest, TheClientsClockJitterIsNoAcceleration) {
     driver_->Cycle();
     ASSERT_FALSE(driver_->fault().active) << "step " << k << ": " << driver_->fault().message;
   }
-  EXPECT_EQ(robot_.rtde.WaitForInputCount(1 + 31).size(), 7u);  // every target reached the controller
+  EXPECT_EQ(robot_.rtde.WaitForInputCount(1 + 31).size(), 10u);  // every target reached the controller
 }
 
 TEST_F(UrRobotDriverTest, ProtectiveStopOfTheRobotLatchesAFault) {
@@ -318,6 +322,161 @@ TEST_F(UrRobotDriverTest, BackgroundCyclingCatchesAHungDiagram) {
   EXPECT_NE(driver.fault().message.find("no new command from the diagram"), std::string::npos) << driver.fault().message;
   EXPECT_FALSE(robot_.rtde.WaitForStopRequest().empty());
   EXPECT_TRUE(robot_.secondary.WaitFor("def tracepick_stop()"));
+}
+
+// movej against the controller of UrTestController, which executes it at the registers' speed.
+class UrMoveJTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    q0_ << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+    controller_ = std::make_unique<testing::UrTestController>(&robot_, q0_);
+    driver_ = robot_.ConnectDriver(robot_.Config(), q0_, controller_->clock());
+  }
+  UrTestRobot robot_;
+  std::unique_ptr<UrRobotDriver> driver_;
+  std::unique_ptr<testing::UrTestController> controller_;
+  ArmVector q0_;
+};
+
+TEST_F(UrMoveJTest, MovesAtTheLimitedSpeedAndReturnsOnArrival) {
+  ArmVector home = q0_;
+  home[0] += 0.3;
+  home[2] -= 0.15;
+  const auto [v, a] = driver_->MoveJSpeeds(0.25);
+  EXPECT_DOUBLE_EQ(v, 0.25 * driver_->config().limits.v_max.minCoeff());
+  EXPECT_DOUBLE_EQ(a, 0.25 * driver_->config().limits.a_max.minCoeff());
+  controller_->Run();
+  driver_->MoveJ(home, 0.25);
+  // The driver returned once the controller reported the arm at the target.
+  EXPECT_EQ(driver_->movej_status(), MoveJStatus::kArrived);
+  EXPECT_LE((driver_->state().q - home).cwiseAbs().maxCoeff(), driver_->config().movej_tolerance);
+  // The controller finishes its profile (the driver returned within the arrival tolerance).
+  for (int i = 0; i < 1000 && controller_->movejs().at(0).end_step < 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  controller_->Stop();
+  const auto movejs = controller_->movejs();
+  ASSERT_EQ(movejs.size(), 1u);
+  EXPECT_LT((movejs[0].target - home).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_DOUBLE_EQ(movejs[0].v, v);
+  EXPECT_DOUBLE_EQ(movejs[0].a, a);
+  ASSERT_GE(movejs[0].end_step, 0);
+  // At v, a the leading joint (0.3 rad) needs 0.3 / v + v / a s of controller time.
+  const double steps = static_cast<double>(movejs[0].end_step - movejs[0].start_step);
+  EXPECT_NEAR(steps * kPeriod, 0.3 / v + v / a, 2 * kPeriod);
+  EXPECT_FALSE(driver_->fault().active);
+  // Every register package of the move had the movej mode, its v and a, and an advancing
+  // sequence (the program's stall watchdog guards the move).
+  const auto inputs = robot_.rtde.inputs();
+  ASSERT_GT(inputs.size(), 100u);
+  for (std::size_t i = 1; i < inputs.size(); ++i) {
+    EXPECT_EQ(std::get<std::int32_t>(inputs[i][7]), 1) << i;
+    EXPECT_EQ(Sequence(inputs[i]), static_cast<std::int32_t>(i)) << i;
+    EXPECT_DOUBLE_EQ(std::get<double>(inputs[i][8]), v);
+  }
+  // Streaming afterwards starts from the arrived pose, in servo mode.
+  robot_.SendState(home);
+  driver_->Cycle();
+  ArmVector q = home;
+  q[0] += 1e-5;
+  driver_->Command(q, ArmVector::Zero());
+  driver_->Cycle();
+  const auto last = robot_.rtde.WaitForInputCount(inputs.size() + 1);
+  ASSERT_FALSE(last.empty());
+  EXPECT_EQ(std::get<std::int32_t>(last[7]), 0);
+  EXPECT_DOUBLE_EQ(Target(last, 0), q[0]);
+  EXPECT_FALSE(driver_->fault().active) << driver_->fault().message;
+}
+
+TEST_F(UrMoveJTest, AProtectiveStopDuringTheMoveStopsItWithStopj) {
+  ArmVector home = q0_;
+  home[0] += 0.5;
+  controller_->ProtectiveStopAt(60);
+  controller_->Run();
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver_->MoveJ(home, 0.25), std::runtime_error,
+                                  "movej stopped by a fault (robot): safety mode 3 (protective stop)");
+  EXPECT_EQ(driver_->movej_status(), MoveJStatus::kFailed);
+  EXPECT_FALSE(robot_.rtde.WaitForStopRequest().empty());
+  EXPECT_TRUE(robot_.secondary.WaitFor("stopj(2)\nend"));
+  controller_->Stop();
+  // The arm stopped short of the target.
+  EXPECT_GT((controller_->q() - home).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT(controller_->movejs().at(0).end_step, 0);
+}
+
+TEST_F(UrMoveJTest, AStopRequestedDuringTheMoveStopsTheController) {
+  ArmVector home = q0_;
+  home[1] += 0.4;
+  controller_->Run();
+  driver_->StartMoveJ(home, 0.5);
+  for (int i = 0; i < 40; ++i) driver_->Cycle();
+  EXPECT_EQ(driver_->movej_status(), MoveJStatus::kMoving);
+  driver_->Fault("operator", "stop button");
+  EXPECT_EQ(driver_->movej_status(), MoveJStatus::kFailed);
+  EXPECT_TRUE(robot_.secondary.WaitFor("def tracepick_stop():"));
+  ASSERT_FALSE(robot_.rtde.WaitForStopRequest().empty());
+  for (int i = 0; i < 500 && !controller_->stop_seen(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_TRUE(controller_->stop_seen());
+  controller_->Stop();
+  EXPECT_GT((controller_->q() - home).cwiseAbs().maxCoeff(), 0.05);
+}
+
+TEST_F(UrMoveJTest, AStreamedTargetDuringTheMoveIsRefused) {
+  ArmVector home = q0_;
+  home[0] += 0.3;
+  controller_->Run();
+  driver_->StartMoveJ(home, 0.25);
+  driver_->Cycle();
+  driver_->Command(q0_, ArmVector::Zero());
+  controller_->Stop();
+  ASSERT_TRUE(driver_->fault().active);
+  EXPECT_NE(driver_->fault().message.find("during a movej"), std::string::npos) << driver_->fault().message;
+}
+
+TEST_F(UrMoveJTest, TargetsBeyondTheLimitsAndBadSpeedsAreRefusedBeforeAnythingIsWritten) {
+  const std::size_t before = robot_.rtde.input_count();
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver_->MoveJ(q0_, 0.0), std::invalid_argument, "movej speed fraction 0.000000 is outside (0, 1]");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver_->MoveJ(q0_, 1.5), std::invalid_argument, "is outside (0, 1]");
+  ArmVector nan = q0_;
+  nan[3] = std::nan("");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver_->MoveJ(nan, 0.5), std::invalid_argument, "movej target joint 3 is not finite");
+  EXPECT_FALSE(driver_->fault().active);
+  ArmVector far = q0_;
+  far[0] = 7.0;  // beyond +-2 pi
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver_->MoveJ(far, 0.5), std::runtime_error,
+                                  "movej refused: joint 0 target 7 rad is outside [-6.28319, 6.28319]");
+  EXPECT_EQ(driver_->fault().source, "limits");
+  // Nothing but the stop reached the controller.
+  const auto inputs = robot_.rtde.WaitForStopRequest();
+  EXPECT_EQ(inputs.size(), before + 1);
+}
+
+TEST_F(UrMoveJTest, APathLeavingTheWorkspaceIsRefused) {
+  // The workspace check on a fake tool: x = q0, so the box [-0.5, 0.5] excludes q0 = 0.6 on the way.
+  UrTestRobot robot;
+  UrDriverConfig config = robot.Config();
+  config.limits.tool_position = [](const ArmVector& q) { return Eigen::Vector3d(q[0], 0, 0); };
+  config.limits.workspace_min = Eigen::Vector3d::Constant(-0.5);
+  config.limits.workspace_max = Eigen::Vector3d::Constant(0.5);
+  auto driver = robot.ConnectDriver(config, ArmVector::Zero());
+  ArmVector target = ArmVector::Zero();
+  target[0] = 0.8;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver->MoveJ(target, 0.5), std::runtime_error,
+                                  "movej refused: the tool leaves the workspace box at 65.625 % of the path: axis x");
+}
+
+TEST(UrScriptTest, MovejRunsInAThreadTheMainLoopWatches) {
+  ServoScriptOptions o;
+  o.sequence_register = 24;
+  o.double_register_base = 24;
+  const std::string s = GenerateServoScript(o);
+  EXPECT_NE(s.find("mode = read_input_integer_register(25)"), std::string::npos);
+  EXPECT_NE(s.find("movej_v = read_input_float_register(30)"), std::string::npos);
+  EXPECT_NE(s.find("movej_a = read_input_float_register(31)"), std::string::npos);
+  EXPECT_NE(s.find("movej(movej_q, a=movej_a, v=movej_v)"), std::string::npos);
+  EXPECT_NE(s.find("movej_thread = run tracepick_movej()"), std::string::npos);
+  EXPECT_NE(s.find("kill movej_thread\n  end\n  stopj(2)"), std::string::npos);  // a stop kills the movej first
+  o.double_register_base = 41;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GenerateServoScript(o), std::invalid_argument, "double_register_base = 41 is outside [0, 40]");
 }
 
 TEST(SecondaryInterfaceTest, ReconnectsWhenTheControllerClosedTheConnection) {

@@ -164,6 +164,7 @@ void UrRobotDriver::StartMoveJ(const plants::ArmVector& q, double speed_fraction
   movej_deadline_ = clock_() + 2 * t + 1.0;
   movej_id_ = movej_id_ == 0x7FFFFFFF ? 1 : movej_id_ + 1;
   movej_status_ = MoveJStatus::kMoving;
+  movej_rest_since_ = -1;
   has_command_ = false;  // streaming restarts from where the movej left the arm
 }
 
@@ -289,7 +290,11 @@ void UrRobotDriver::CycleLocked() {
   if (movej_status_ == MoveJStatus::kMoving) {
     const bool there = (state_.q - movej_q_).cwiseAbs().maxCoeff() <= config_.movej_tolerance &&
                        state_.qd.cwiseAbs().maxCoeff() <= config_.movej_rest_speed;
-    if (there) {
+    if (!there) {
+      movej_rest_since_ = -1;
+    } else if (movej_rest_since_ < 0) {
+      movej_rest_since_ = now;
+    } else if (now - movej_rest_since_ >= config_.movej_settle_time) {
       movej_status_ = MoveJStatus::kArrived;  // the program holds the arm at rest; nothing more to write
       return;
     }

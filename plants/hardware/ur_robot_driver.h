@@ -27,7 +27,11 @@ struct UrDriverConfig {
   ServoScriptOptions script;        ///< control_period is overwritten with the one above
   RobotLimits limits;
   double movej_tolerance{1e-3};     ///< rad: a movej arrived when every joint is this close ...
-  double movej_rest_speed{1e-2};    ///< rad/s: ... and slower than this
+  double movej_rest_speed{1e-2};    ///< rad/s: ... and slower than this ...
+  /// s: ... for this long, while the sequence still advances: the controller's movej() returns
+  /// only at the end of its profile, up to rest_speed / a later, and the program's stall
+  /// watchdog spares only a movej that has returned.
+  double movej_settle_time{0.1};
 };
 
 /// Where a movej (UrRobotDriver::StartMoveJ) stands.
@@ -123,6 +127,7 @@ class UrRobotDriver final : public RobotInterface {
   plants::ArmVector movej_q_{plants::ArmVector::Zero()};
   double movej_v_ = 0, movej_a_ = 0;
   double movej_deadline_ = 0;      // clock time
+  double movej_rest_since_ = -1;   // clock time the arm came to rest at the target; < 0: moving
   std::int32_t movej_id_ = 0;      // the mode register value of the current movej
   int stops_sent_ = 0;
   double first_stop_time_ = -1;

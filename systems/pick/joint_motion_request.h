@@ -28,6 +28,11 @@ struct JointMotionRequest {
   /// Slows the motion down uniformly, in (0, 1]: velocity limits x s, acceleration x s^2 and jerk
   /// x s^3 (the same path, s times slower), e.g. for a gentle approach to a part.
   double speed_scale{1.0};
+  /// Brake the running followed path to rest along it at the limits
+  /// (motion::PathTrajectory::BrakedAt) instead of starting a motion; `waypoints` are ignored.
+  /// For a guarded move: the sensor fired before the path's end. A running point-to-point motion
+  /// is not braked (rejected); with nothing running the block is at rest already (done at once).
+  bool stop{false};
 };
 
 /// What a TrajectoryBlock reports about the last request it saw.
@@ -43,6 +48,10 @@ struct JointMotionStatus {
   std::string message;        ///< why a request was rejected
   double start_time{0.0};     ///< when the motion started (s, context time)
   double duration{0.0};       ///< planned duration (s)
+  /// Where the reference comes to rest: the end of the running or last motion (short of its last
+  /// waypoint when it was braked), or where it holds. Plan the next motion from here, not from the
+  /// measured joints, which lag the reference (or a pressed tool holds them short of it).
+  Eigen::VectorXd rest_position;
 
   bool done() const { return state == State::kDone; }
 };

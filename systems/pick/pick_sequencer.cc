@@ -24,7 +24,8 @@ struct PickSequencer::State {
   bool view_requested{false};
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
-  bool lifted_clear{false};    // the lift's first, straight part (out along the approach) is done
+  bool lifted_clear{false};    // the lift's first, straight part is done
+  bool approach_braked{false}; // the pad sealed before the approach's end: the arm was braked
   PickCause attempt_failure{PickCause::kOk};
   std::string attempt_message;
 };
@@ -158,6 +159,14 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     s->request.waypoints = std::move(waypoints);
     s->request.follow_path = dense;
     s->request.speed_scale = speed;
+    s->request.stop = false;
+    s->motion_pending = true;
+  };
+  // Brakes the running followed path to rest (a guarded move whose sensor fired).
+  auto request_stop = [&]() {
+    s->request.sequence += 1;
+    s->request.waypoints.clear();
+    s->request.stop = true;
     s->motion_pending = true;
   };
   // Whether the last request has finished; fails the cycle when it was refused.
@@ -323,9 +332,17 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (!motion_done()) return;
       if (plan().tool == GraspTool::kSuction) s->gripper.activate_module = true;  // seals on contact
       request_motion(plan().approach, true, config_.approach_speed);
+      s->approach_braked = false;
       enter(PickPhase::kApproach, 30.0);
       return;
     case PickPhase::kApproach:
+      // A guarded approach: once the pad seals, pressing on to the planned end (it lies a depth
+      // error below the surface the camera saw) only pushes and drags the part; brake.
+      if (plan().tool == GraspTool::kSuction && gripper.sealed && !s->approach_braked) {
+        s->approach_braked = true;
+        request_stop();
+        return;
+      }
       if (!motion_done()) return;
       if (plan().tool == GraspTool::kJaw) {
         s->gripper.distance_mm = 0;  // close onto the part, force-limited
@@ -344,16 +361,14 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         // A jaw backs out the way it came in. A pad lifts straight up, by the approach's length:
         // backing out along a tilted approach pushed the part into what it leaned on (a plate on
         // the bin wall, a housing on its neighbour) until the seal peeled (lift drops 16 -> 9 in
-        // 100 trials). The line starts where the approach ended, the trajectory's reference, not
-        // at the measured joints the pressed pad holds short of it (a near-duplicate start slows
-        // a followed path). Where the robot would hit the cell on the way up, it backs out.
+        // 100 trials). Where the robot would hit the cell on the way up, it backs out.
         std::vector<Eigen::VectorXd> out_path = Reversed(plan().approach);
         if (suction) {
-          const motion::Vector6d q_end = plan().approach.back();
-          const Eigen::Isometry3d X_end = motion_->CalcFramePose(plan().tcp_frame(), q_end);
+          const motion::Vector6d q_rest = status.rest_position.size() == 6 ? motion::Vector6d(status.rest_position) : q;
+          const Eigen::Isometry3d X_end = motion_->CalcFramePose(plan().tcp_frame(), q_rest);
           Eigen::Isometry3d X_up = X_end;
           X_up.translation().z() += (plan().X_RT_pre.translation() - plan().X_RT.translation()).norm();
-          const JointPath line = motion_->PlanLine(plan().tcp_frame(), X_end, X_up, q_end, false);
+          const JointPath line = motion_->PlanLine(plan().tcp_frame(), X_end, X_up, q_rest, false);
           // The first samples touch the part's support (the bin floor); the rest must be free.
           const auto collides = [&](const Eigen::VectorXd& w) {
             return (motion_->CalcFramePose(plan().tcp_frame(), w).translation() - X_end.translation()).norm() >

@@ -24,6 +24,10 @@ const char* to_string(JointMotionStatus::State state) {
 
 namespace {
 
+// A followed path's first sample this close (rad, joint-space chord; <= 2.6 mm at the UR10's
+// reach) to the reference is the reference.
+constexpr double kPathJoinDistance = 2e-3;
+
 std::string Number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.9g", value);
@@ -107,6 +111,26 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
   }
   if (request == nullptr || request->sequence == 0 || request->sequence == motion.status.sequence) return;
 
+  if (request->stop) {
+    motion.status.sequence = request->sequence;
+    motion.status.message.clear();
+    if (running && motion.path) {
+      motion.path = motion.path->BrakedAt(now - motion.start_time);
+      motion.status.state = motion.RunningAt(now) ? JointMotionStatus::State::kMoving : JointMotionStatus::State::kDone;
+      motion.status.start_time = motion.start_time;
+      motion.status.duration = motion.duration();
+    } else if (running) {
+      motion.status.state = JointMotionStatus::State::kRejected;
+      motion.status.message = "stop: motion " + std::to_string(motion.status.sequence) +
+                              " is point-to-point; only a followed path is braked";
+      motion.status.duration = 0.0;
+    } else {
+      motion.status.state = JointMotionStatus::State::kDone;
+      motion.status.start_time = now;
+      motion.status.duration = 0.0;
+    }
+    return;
+  }
   if (running) {
     // Keep following the running motion; only report that this request was not taken.
     motion.status.message = "motion " + std::to_string(motion.status.sequence) + " is still running";
@@ -122,7 +146,12 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
     std::vector<Eigen::VectorXd> waypoints;
     waypoints.reserve(request->waypoints.size() + 1);
     waypoints.push_back(start);
-    waypoints.insert(waypoints.end(), request->waypoints.begin(), request->waypoints.end());
+    // A followed path planned from the measured joints starts where the reference rests: a first
+    // sample that close to it is that point (the arm lags, or a pressed pad holds it short, by up
+    // to a millimetre; a piece that short would make the whole path crawl, PathTrajectory).
+    const bool joins = request->follow_path && !request->waypoints.empty() &&
+                       (request->waypoints.front() - start).norm() <= kPathJoinDistance;
+    waypoints.insert(waypoints.end(), request->waypoints.begin() + (joins ? 1 : 0), request->waypoints.end());
     try {
       motion::KinematicLimits limits = limits_;
       if (request->speed_scale != 1.0) {
@@ -175,6 +204,7 @@ void TrajectoryBlock::CalcVelocity(const Context& context, Eigen::VectorXd* v) c
 void TrajectoryBlock::CalcStatus(const Context& context, JointMotionStatus* status) const {
   const ActiveMotion& motion = context.get_abstract_state<ActiveMotion>(motion_index_);
   *status = motion.status;
+  status->rest_position = motion.has_motion() ? motion.StateAt(motion.start_time + motion.duration()).position : motion.hold;
   // Done as soon as the time is past the end, even between two updates.
   if (status->state == JointMotionStatus::State::kMoving &&
       context.get_time() - status->start_time >= status->duration) {

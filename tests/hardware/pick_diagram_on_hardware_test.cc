@@ -1,6 +1,6 @@
 // The pick diagram of `tracepick run --plant hardware` (apps::HardwarePickRun) on the loopback
 // peers: a simulated UR controller behind RTDE + the secondary interface (whose arm goes where
-// it is told), a libmodbus gripper whose vacuum seals when switched on, a depth replay of a
+// it is told), a libmodbus gripper whose vacuum seals when switched on over the part, a depth replay of a
 // recorded flat surface, and a replayed TracePen touch. Lock-step (the test's clock, one state
 // package per control period): every assert is on the peers' counts and states, none on timing.
 
@@ -78,6 +78,7 @@ class PickOnHardwareTest : public ::testing::Test {
     pen_ = std::make_shared<const PenSourceFactory>(pen);
     model_ = std::make_shared<motion::RobotModel>(motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf")));
     tcp_ = std::make_shared<motion::KinematicChain>(*model_, "base_link", "tcp");
+    pad_ = std::make_shared<motion::KinematicChain>(*model_, "base_link", "tcp_s");
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
@@ -104,7 +105,8 @@ class PickOnHardwareTest : public ::testing::Test {
     return d;
   }
   // The fake controller's side of one control period, before the plant's update: the arm is
-  // where the last target put it (one state package), the vacuum seals while it is switched on.
+  // where the last target put it (one state package), the vacuum seals while it is switched on and
+  // the pad is on the part.
   apps::HardwareRunOptions LockStep(int cycles) {
     apps::HardwareRunOptions o;
     o.cycles = cycles;
@@ -124,7 +126,9 @@ class PickOnHardwareTest : public ::testing::Test {
       }
       const bool vacuum = modbus_.holding(5) == 1;
       vacuum_seen_ = vacuum_seen_ || vacuum;
-      modbus_.SetInput(102, vacuum ? 900 : 0);
+      // A pad seals on the part only: within 2 mm of the touched face (z 0.06), or once holding.
+      sealed_ = vacuum && (sealed_ || pad_->CalcPose(q_).translation().z() < 0.06 + 0.002);
+      modbus_.SetInput(102, sealed_ ? 900 : 0);
       robot_.SendState(q_);
       *robot_.time = t + kPeriod;
       ++steps_;
@@ -150,6 +154,8 @@ class PickOnHardwareTest : public ::testing::Test {
   std::shared_ptr<const PenSourceFactory> pen_;
   std::shared_ptr<motion::RobotModel> model_;
   std::shared_ptr<motion::KinematicChain> tcp_;
+  std::shared_ptr<motion::KinematicChain> pad_;
+  bool sealed_ = false;
   ArmVector home_, q_;
   std::int64_t steps_ = 0;
   std::int64_t drop_at_step_ = -1;

@@ -107,6 +107,94 @@ TEST(PickSequencerTest, NoTouchEndsInAPenTimeout) {
   EXPECT_NEAR(rig.outcome().end_time, 1.1, 1e-12);
 }
 
+// Drives the rig through touch, view, settle and capture to the approach of a suction plan whose
+// pre-grasp pose is home and whose approach moves joint 1 by 0.05 rad in 10 samples.
+void DriveToTheApproach(Rig* rig, double* t) {
+  rig->StepAt(*t);  // asks for a touch
+  Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
+  X_PT.translation() = Eigen::Vector3d(0.7, 0.05, 0.1);
+  rig->h.Fix("pen_touch", tracepen::PenTouch{1, *t, X_PT});
+  rig->h.Fix("pen_tracking", tracepen::PenTracking{true, "ok"});
+  tracepen::PenRoi roi;
+  roi.p_R = X_PT.translation();
+  roi.in_view = true;
+  rig->h.Fix("pen_roi", roi);
+  auto finish_motion = [&] {
+    JointMotionStatus done;
+    done.sequence = rig->h.Eval<JointMotionRequest>("motion_request").sequence;
+    done.state = JointMotionStatus::State::kDone;
+    rig->h.Fix("motion_status", done);
+  };
+  rig->StepAt(*t += 0.002);  // -> move to view
+  rig->StepAt(*t += 0.002);  // requests the view motion
+  finish_motion();
+  rig->StepAt(*t += 0.002);  // -> settle
+  GraspPlans plans;
+  plans.status = GraspPlans::Status::kOk;
+  GraspPlan plan;
+  plan.tool = GraspTool::kSuction;
+  plan.q_pre = plan.q_above = Home();
+  plan.X_RT_pre.translation() = Eigen::Vector3d(0.0, 0.0, 0.04);  // the approach is 4 cm long
+  for (int k = 0; k <= 10; ++k) {
+    motion::Vector6d q = Home();
+    q[1] += 0.005 * k;
+    plan.approach.push_back(q);
+  }
+  plans.plans.push_back(plan);
+  rig->h.Fix("grasp_plans", plans);
+  rig->StepAt(*t += 1.0);    // -> capture
+  rig->StepAt(*t += 0.002);  // plans taken: the move to the pre-grasp pose
+  ASSERT_EQ(rig->outcome().phase, PickPhase::kMoveToPreGrasp) << rig->outcome().message;
+  finish_motion();
+  rig->StepAt(*t += 0.002);  // the approach
+  ASSERT_EQ(rig->outcome().phase, PickPhase::kApproach) << rig->outcome().message;
+}
+
+TEST(PickSequencerTest, APadThatSealsBeforeTheApproachEndsBrakesTheArm) {
+  Rig rig;
+  double t = 0.0;
+  DriveToTheApproach(&rig, &t);
+  const JointMotionRequest approach = rig.h.Eval<JointMotionRequest>("motion_request");
+  ASSERT_TRUE(approach.follow_path);
+  EXPECT_FALSE(approach.stop);
+  JointMotionStatus moving;
+  moving.sequence = approach.sequence;
+  moving.state = JointMotionStatus::State::kMoving;
+  moving.start_time = t;
+  moving.duration = 1.0;
+  rig.h.Fix("motion_status", moving);
+  rig.StepAt(t += 0.1);
+  EXPECT_EQ(rig.h.Eval<JointMotionRequest>("motion_request").sequence, approach.sequence);  // still going
+  plants::GripperState sealed;
+  sealed.sealed = true;
+  rig.h.Fix(plants::port_names::kGripperState, sealed);
+  rig.StepAt(t += 0.002);
+  const JointMotionRequest stop = rig.h.Eval<JointMotionRequest>("motion_request");
+  EXPECT_TRUE(stop.stop);
+  EXPECT_EQ(stop.sequence, approach.sequence + 1);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kApproach);
+  // Braked to rest 2 mrad on: the grip, then a lift planned from where the reference rests.
+  JointMotionStatus rested;
+  rested.sequence = stop.sequence;
+  rested.state = JointMotionStatus::State::kDone;
+  rested.rest_position = approach.waypoints[3];
+  rig.h.Fix("motion_status", rested);
+  rig.StepAt(t += 0.002);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kGrip);
+  rig.StepAt(t += 0.002);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kLift);
+  const JointMotionRequest lift = rig.h.Eval<JointMotionRequest>("motion_request");
+  EXPECT_FALSE(lift.stop);
+  ASSERT_FALSE(lift.waypoints.empty());
+  EXPECT_TRUE(systems::testing::VectorNear(lift.waypoints.front(), approach.waypoints[3], 1e-9));
+  // Straight up from there (tcp_s rises, keeps its x and y).
+  const auto planner = DefaultCellPlanner();
+  const Eigen::Vector3d p0 = planner->CalcFramePose("tcp_s", lift.waypoints.front()).translation();
+  const Eigen::Vector3d p1 = planner->CalcFramePose("tcp_s", lift.waypoints.back()).translation();
+  EXPECT_NEAR(p1.z() - p0.z(), 0.04, 1e-6);
+  EXPECT_LT((p1 - p0).head<2>().norm(), 1e-6);
+}
+
 TEST(PickSequencerTest, EveryCauseHasAName) {
   for (const PickCause cause : AllPickCauses()) EXPECT_STRNE(PickCauseName(cause), "unknown");
   EXPECT_EQ(AllPickCauses().size(), 18u);

@@ -181,6 +181,74 @@ TEST(TrajectoryBlockTest, ARequestWhileMovingIsRejectedAndTheMotionGoesOn) {
   EXPECT_EQ(h.EvalVector("q_ref")[0], 2.0);  // starts where the first one ended
 }
 
+// A guarded move: a stop brakes the followed path along it, and the status says where it rests.
+TEST(TrajectoryBlockTest, AStopBrakesAFollowedPathWhereItIsAndSaysWhereItRests) {
+  TrajectoryBlock block(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+  PortHarness h(block);
+  std::vector<Eigen::VectorXd> line;
+  for (int k = 1; k <= 20; ++k) line.push_back(Eigen::Vector2d(0.05 * k, 0.025 * k));
+  JointMotionRequest request = Request(1, line);
+  request.follow_path = true;
+  h.Fix("request", request);
+  UpdateAt(&h, 0.0);
+  const JointMotionStatus planned = h.Eval<JointMotionStatus>("status");
+  EXPECT_TRUE(VectorNear(planned.rest_position, line.back(), 0.0));
+  const double t_stop = planned.duration / 4;  // still speeding up
+  h.SetTime(t_stop);
+  const Eigen::VectorXd q_at_stop = h.EvalVector("q_ref");
+  JointMotionRequest stop;
+  stop.sequence = 2;
+  stop.stop = true;
+  h.Fix("request", stop);
+  UpdateAt(&h, t_stop);
+  const JointMotionStatus braking = h.Eval<JointMotionStatus>("status");
+  ASSERT_EQ(braking.state, State::kMoving) << braking.message;
+  EXPECT_EQ(braking.sequence, 2u);
+  EXPECT_LT(braking.duration, planned.duration);
+  // It goes on from where it was (no jump), along the line, and rests short of its end.
+  EXPECT_TRUE(VectorNear(h.EvalVector("q_ref"), q_at_stop, 1e-12));
+  const Eigen::VectorXd rest = braking.rest_position;
+  EXPECT_GT(rest[0], q_at_stop[0]);
+  EXPECT_LT(rest[0], line.back()[0]);
+  EXPECT_NEAR(rest[1], rest[0] / 2, 1e-9);
+  h.SetTime(braking.start_time + braking.duration);
+  EXPECT_TRUE(h.Eval<JointMotionStatus>("status").done());
+  EXPECT_TRUE(VectorNear(h.EvalVector("q_ref"), rest, 1e-12));
+  EXPECT_LT(h.EvalVector("v_ref").norm(), 1e-12);
+  // At rest already: a stop is done at once; during a point-to-point motion it is refused.
+  stop.sequence = 3;
+  h.Fix("request", stop);
+  UpdateAt(&h, 10.0);
+  EXPECT_TRUE(h.Eval<JointMotionStatus>("status").done());
+  h.Fix("request", Request(4, {Eigen::Vector2d(0.0, 0.0)}));
+  UpdateAt(&h, 10.0);
+  stop.sequence = 5;
+  h.Fix("request", stop);
+  UpdateAt(&h, 10.2);
+  EXPECT_EQ(h.Eval<JointMotionStatus>("status").state, State::kRejected);
+  EXPECT_NE(h.Eval<JointMotionStatus>("status").message.find("only a followed path is braked"), std::string::npos);
+}
+
+// A path planned from measured joints a hair off the reference starts at the reference, at full
+// speed: the near sample is not a piece of its own.
+TEST(TrajectoryBlockTest, AFollowedPathFromJointsNextToTheReferenceJoinsIt) {
+  std::vector<Eigen::VectorXd> line;
+  for (int k = 0; k <= 20; ++k) line.push_back(Eigen::Vector2d(0.01 * k, 0.0));
+  std::vector<Eigen::VectorXd> off = line;
+  off.front() = Eigen::Vector2d(0.0, 1e-3);  // the measured joints, 1 mrad off
+  auto duration = [](const std::vector<Eigen::VectorXd>& path) {
+    TrajectoryBlock block(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+    PortHarness h(block);
+    JointMotionRequest request = Request(1, path);
+    request.follow_path = true;
+    h.Fix("request", request);
+    UpdateAt(&h, 0.0);
+    return h.Eval<JointMotionStatus>("status").duration;
+  };
+  EXPECT_NEAR(duration(off), duration(line), 1e-12);
+  EXPECT_GT(duration(line), 0.0);
+}
+
 TEST(TrajectoryBlockTest, BadConstructionIsReported) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(TrajectoryBlock(Limits(2), Eigen::Vector3d::Zero(), 0.002), std::logic_error,
                                   "q_initial must have 2 finite entries");

@@ -115,6 +115,33 @@ PathTrajectory::PathTrajectory(const std::vector<Eigen::VectorXd>& waypoints, co
   profile_ = TrapezoidalProfile::TimeOptimal(length(), v, a);
 }
 
+double PathTrajectory::duration() const {
+  if (!braked()) return profile_.duration();
+  return brake_time_ + (brake_v_ > 0.0 ? brake_v_ / max_path_acceleration_ : 0.0);
+}
+
+ProfileSample PathTrajectory::PathAt(double t) const {
+  if (t < brake_time_) return profile_.Evaluate(t);
+  const double tau = std::min(t, duration()) - brake_time_;
+  ProfileSample s;
+  const double a = brake_v_ > 0.0 ? max_path_acceleration_ : 0.0;
+  s.position = brake_s_ + brake_v_ * tau - 0.5 * a * tau * tau;
+  s.velocity = std::max(0.0, brake_v_ - a * tau);
+  s.acceleration = s.velocity > 0.0 ? -a : 0.0;
+  return s;
+}
+
+PathTrajectory PathTrajectory::BrakedAt(double t) const {
+  if (std::isnan(t)) throw std::logic_error("PathTrajectory::BrakedAt: t is NaN");
+  PathTrajectory braked = *this;
+  if (points_.cols() == 1 || t <= 0.0 || t >= duration()) return braked;
+  const ProfileSample s = PathAt(t);
+  braked.brake_time_ = t;
+  braked.brake_s_ = s.position;
+  braked.brake_v_ = std::max(0.0, s.velocity);
+  return braked;
+}
+
 JointTrajectory::State PathTrajectory::Evaluate(double t) const {
   if (std::isnan(t)) throw std::logic_error("PathTrajectory::Evaluate: t is NaN");
   const int n = num_joints();
@@ -127,11 +154,11 @@ JointTrajectory::State PathTrajectory::Evaluate(double t) const {
     state.position = points_.col(0);
     return state;
   }
-  if (t >= duration()) {
+  if (t >= duration() && !braked()) {
     state.position = points_.col(m - 1);  // bit-exact end, at rest
     return state;
   }
-  const ProfileSample s = profile_.Evaluate(t);
+  const ProfileSample s = PathAt(t);
   const double sp = std::clamp(s.position, 0.0, length());
   const int k = std::clamp(static_cast<int>(std::upper_bound(knots_.begin(), knots_.end(), sp) - knots_.begin()) - 1,
                            0, m - 2);

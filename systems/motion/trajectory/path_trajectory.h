@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,7 +38,7 @@ class PathTrajectory {
   PathTrajectory(const std::vector<Eigen::VectorXd>& waypoints, const KinematicLimits& limits);
 
   int num_joints() const { return static_cast<int>(points_.rows()); }
-  double duration() const { return profile_.duration(); }
+  double duration() const;
   /// The path length (rad, joint-space chord length) and the largest path speed (per s) and
   /// acceleration (per s^2) the timing uses.
   double length() const { return knots_.empty() ? 0.0 : knots_.back(); }
@@ -53,6 +54,14 @@ class PathTrajectory {
   /// Samples at k * dt and a last one at duration(), like JointTrajectory::Sample.
   JointTrajectory::Samples Sample(double dt) const;
 
+  /// The same motion up to time t, then braking to rest along the same path at the largest path
+  /// deceleration the limits allow (max_path_acceleration), e.g. when a sensor says the tool has
+  /// arrived early (a pad sealed before the end of its approach). It rests where it stops, short of
+  /// the last waypoint; a motion already at rest (t <= 0, or at or after duration()) is unchanged.
+  /// Throws std::logic_error for a NaN t.
+  PathTrajectory BrakedAt(double t) const;
+  bool braked() const { return std::isfinite(brake_time_); }
+
  private:
   Eigen::MatrixXd points_;    // column k = waypoint k
   Eigen::MatrixXd tangents_;  // column k = dq/ds at waypoint k
@@ -60,6 +69,13 @@ class PathTrajectory {
   TrapezoidalProfile profile_;
   double max_path_velocity_ = 0.0;
   double max_path_acceleration_ = 0.0;
+  // BrakedAt: from brake_time_ on, s decelerates from (brake_s_, brake_v_) at the path's maximum.
+  double brake_time_ = std::numeric_limits<double>::infinity();
+  double brake_s_ = 0.0;
+  double brake_v_ = 0.0;
+
+  // Path position, speed and acceleration at time t (0 <= t <= duration()).
+  ProfileSample PathAt(double t) const;
 };
 
 }  // namespace tracepick::motion

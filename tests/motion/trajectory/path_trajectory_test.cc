@@ -133,6 +133,34 @@ TEST(PathTrajectoryTest, ANearDuplicateWaypointDoesNotSlowThePath) {
   EXPECT_EQ(tiny.Evaluate(tiny.duration()).position, line.front() + Eigen::VectorXd::Constant(6, 1e-8));
 }
 
+TEST(PathTrajectoryTest, BrakingStopsOnThePathWithinTheLimits) {
+  std::vector<Eigen::VectorXd> arc;
+  for (int k = 0; k <= 40; ++k) {
+    const double a = M_PI / 2 * k / 40.0;
+    arc.push_back((Eigen::VectorXd(6) << std::sin(a), 1.0 - std::cos(a), 0.2, 0.0, 0.1 * a, 0.0).finished());
+  }
+  const PathTrajectory full(arc, Ur10Limits());
+  const double t = 0.4 * full.duration();
+  const PathTrajectory braked = full.BrakedAt(t);
+  EXPECT_FALSE(full.braked());
+  EXPECT_TRUE(braked.braked());
+  EXPECT_LT(braked.duration(), full.duration());
+  EXPECT_GT(braked.duration(), t);
+  // The same motion before t, no jump at t, within the limits while braking, at rest on the arc.
+  EXPECT_EQ(braked.Evaluate(0.5 * t).position, full.Evaluate(0.5 * t).position);
+  EXPECT_LT((braked.Evaluate(t).velocity - full.Evaluate(t).velocity).norm(), 1e-9);
+  ExpectWithinLimits(braked, Ur10Limits());
+  const JointTrajectory::State rest = braked.Evaluate(braked.duration() + 1.0);
+  EXPECT_LT(rest.velocity.norm(), 1e-12);
+  EXPECT_NEAR(std::hypot(rest.position[0], rest.position[1] - 1.0), 1.0, 1e-3);
+  EXPECT_GT(rest.position[0], full.Evaluate(t).position[0]);
+  EXPECT_LT(rest.position[0], arc.back()[0]);
+  // Braking at rest changes nothing.
+  EXPECT_EQ(full.BrakedAt(0.0).duration(), full.duration());
+  EXPECT_EQ(full.BrakedAt(full.duration()).Evaluate(full.duration()).position, arc.back());
+  TRACEPICK_EXPECT_THROWS_MESSAGE(full.BrakedAt(std::nan("")), std::logic_error, "NaN");
+}
+
 TEST(PathTrajectoryTest, RejectsBadInput) {
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
   TRACEPICK_EXPECT_THROWS_MESSAGE(PathTrajectory({}, Ur10Limits()), std::logic_error, "waypoint list is empty");

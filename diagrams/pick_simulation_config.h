@@ -39,7 +39,8 @@ struct PickSimulationConfig {
   std::string suction_model{"fcn/suction.pt"};
   std::string grasp_model{"fcn/grasp.pt"};
   /// Inference precision (fp32 | bf16 | auto, perception/fcn/fcn_precision.h). float32 by
-  /// default: trials stay bit-identical across machines, bfloat16 ones only on CPUs alike.
+  /// default: the reference the shipped models were evaluated in (a seed replays bit for bit on
+  /// one machine either way; oneDNN's kernels differ between instruction sets).
   std::string model_precision{"fp32"};
   /// Both networks at once on two one-thread workers (FcnPredictorConfig::parallel_networks):
   /// for one cell in real time (`tracepick run`); Monte-Carlo runs already use every core.

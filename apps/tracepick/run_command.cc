@@ -36,6 +36,9 @@
 #include "tracepick/plants/parts/part_catalogue.h"
 #include "tracepick/plants/plant_ports.h"
 #include "tracepick/systems/analysis/simulator.h"
+#include "tracepick/systems/pick/pick_motion_planner.h"
+#include "tracepick/systems/motion/kinematics/models_directory.h"
+#include "tracepick/systems/motion/kinematics/robot_model.h"
 #include "tracepick/systems/framework/diagram_builder.h"
 #include "tracepick/systems/framework/leaf_system.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
@@ -173,6 +176,22 @@ class InterruptHandlers {
   void (*previous_term_)(int);
 };
 
+// Throws std::runtime_error naming the step and joints when the straight joint-space move
+// q_a -> q_b (sampled every 0.01 rad of the largest joint change) collides with the cell.
+void CheckStraightJointMove(const pick::PickMotionPlanner& cell, const motion::Vector6d& q_a, const motion::Vector6d& q_b) {
+  const int steps = std::max(1, static_cast<int>(std::ceil((q_b - q_a).cwiseAbs().maxCoeff() / 0.01)));
+  for (int k = 0; k <= steps; ++k) {
+    const motion::Vector6d q = q_a + (q_b - q_a) * (static_cast<double>(k) / steps);
+    if (!cell.IsCollisionFree(q)) {
+      std::ostringstream message;
+      message << "robot.home: the movej from the arm's joints to home would hit the cell (table, bin) at "
+              << 100.0 * k / steps << " % of the way, joints [" << q.transpose()
+              << "]; move the arm clear by hand first, or choose another home";
+      throw std::runtime_error(message.str());
+    }
+  }
+}
+
 int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err) {
   if (options.config.empty()) throw std::invalid_argument("--config: --plant hardware needs the cell's cell.yaml");
   if (!options.record_in.empty()) throw std::invalid_argument("--record-in: only with --plant replay");
@@ -200,6 +219,14 @@ int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err)
     std::ofstream probe(options.record, std::ios::trunc);  // fail now, not after connecting
     if (!probe) throw std::runtime_error("--record: cannot open '" + options.record + "' for writing");
   }
+  // What the diagram loads, loaded once before anything connects or moves: a missing or corrupt
+  // model fails here, not after the movej to home.
+  const motion::RobotModel model = motion::RobotModel::FromUrdfFile(
+      cell.plant.urdf_path.empty() ? motion::FindModelFile("ur10/ur10.urdf") : cell.plant.urdf_path);
+  if (pick.policy == diagrams::ProposerPolicy::kFcn) {
+    perception::FcnPredictor::FromFiles(diagrams::ResolveModelPath(pick.suction_model),
+                                        diagrams::ResolveModelPath(pick.grasp_model));
+  }
   const InterruptHandlers handlers;
   run_options.interrupt = &g_interrupted;
   hardware::HardwareDrivers drivers = hardware::ConnectHardwareDrivers(cell);
@@ -208,6 +235,10 @@ int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err)
     // streamed targets start next to where they are planned from.
     auto* ur = dynamic_cast<hardware::UrRobotDriver*>(drivers.robot.get());
     if (!ur) throw std::logic_error("robot.home: the robot driver is not a UR driver");
+    // movej goes straight in joint space: refuse it where that sweeps the arm, gripper or camera
+    // through the table or the bin (the operator may have left the arm over or in it).
+    const pick::PickMotionPlanner cell_model(model, diagrams::MakeCellChecker(model, cell.geometry, 0.0));
+    CheckStraightJointMove(cell_model, ur->state().q, *cell.home_q);
     out << "moving to robot.home with movej at " << 100 * cell.movej_speed << " % of the " << cell.joint_limits
         << " limits\n";
     out.flush();
@@ -271,7 +302,10 @@ int RunReplay(const RunOptions& options, std::ostream& out, std::ostream& err) {
   drivers.options.robot_cycles_itself = false;  // lock-step on the log
   drivers.robot = recorded;
   drivers.gripper = recorded;
-  if (cell.camera_type == "replay") drivers.camera = std::make_shared<hardware::DepthReplaySource>(cell.camera_replay);
+  if (cell.camera_type != "replay")
+    throw std::invalid_argument(options.config + ": camera.type is " + cell.camera_type +
+                                ": a replay needs the run's depth recording (camera: {type: replay, replay: FILE})");
+  drivers.camera = std::make_shared<hardware::DepthReplaySource>(cell.camera_replay);
   HardwareRunOptions run_options;
   run_options.cycles = options.cycles;
   // The log's end ends the replay (a diverged diagram may not finish its cycles in it).

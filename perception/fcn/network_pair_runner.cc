@@ -7,7 +7,18 @@
 namespace tracepick::perception {
 
 NetworkPairRunner::NetworkPairRunner() {
-  for (int i = 0; i < 2; ++i) workers_[i] = std::thread([this, i] { Work(&jobs_[i]); });
+  workers_[0] = std::thread([this] { Work(&jobs_[0]); });
+  try {
+    workers_[1] = std::thread([this] { Work(&jobs_[1]); });
+  } catch (...) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    workers_[0].join();  // a joinable thread left behind would terminate the program
+    throw;
+  }
 }
 
 NetworkPairRunner::~NetworkPairRunner() {

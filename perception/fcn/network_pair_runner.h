@@ -13,7 +13,7 @@ namespace tracepick::perception {
 /// Runs two networks on one input at the same time, each on its own persistent worker thread with
 /// one libtorch (OpenMP) thread. On this 2-core machine that beats running them one after the
 /// other with two threads each: a 67k-parameter FCN's 16-channel convolutions scale poorly over
-/// threads (README "Performance", BM_FcnInfer/156 vs BM_FcnInferPair/156). The workers start
+/// threads (README "Performance": BM_FcnInfer/156/bf16:*/pair:1 against pair:0). The workers start
 /// once (DESIGN.md: a thread per call costs 4x). Run is thread-safe; concurrent callers take
 /// turns, so in a program that already runs one trial per core, run the networks sequentially
 /// instead (the default, FcnPredictorConfig::parallel_networks).

@@ -121,6 +121,11 @@ PortLogLine ParsePortLogLine(const std::string& text, const std::string& where) 
     cmd.activate_module = Bool(c, "activate_module", "gripper_command", where);
     cmd.module_strength = Int(c, "module_strength", "gripper_command", where);
     cmd.pad = Pad(c, "gripper_command", where);
+    try {
+      cmd.Validate();  // the table-4.2 ranges: a log never replays a goal no gripper accepts
+    } catch (const std::exception& e) {
+      Fail(where, std::string("gripper_command: ") + e.what());
+    }
     line.gripper_command = cmd;
   }
   return line;
@@ -146,6 +151,8 @@ std::vector<PortLogLine> LoadPortLog(const std::string& path) {
     const bool commands = line.q_command.has_value();
     if (!lines.empty() && commands != lines.front().q_command.has_value())
       Fail(where, "mixes lines with and without joint_position_command (format 1 and 2)");
+    if (commands != line.gripper_command.has_value())
+      Fail(where, "has one of joint_position_command and gripper_command without the other (format 2 logs both)");
     lines.push_back(std::move(line));
   }
   if (lines.empty()) throw std::runtime_error(path + ": the port log has no lines");

@@ -110,8 +110,8 @@ std::pair<double, double> UrRobotDriver::MoveJSpeeds(double speed_fraction) cons
     throw std::invalid_argument("UR driver: movej speed fraction " + std::to_string(speed_fraction) + " is outside (0, 1]");
   const double v = speed_fraction * config_.limits.v_max.minCoeff();
   const double a = speed_fraction * config_.limits.a_max.minCoeff();
-  if (!std::isfinite(a))
-    throw std::invalid_argument("UR driver: movej needs finite acceleration limits (limits.a_max is not finite)");
+  if (!std::isfinite(v) || !std::isfinite(a))
+    throw std::invalid_argument("UR driver: movej needs finite velocity and acceleration limits (limits.v_max, a_max)");
   return {v, a};
 }
 
@@ -125,6 +125,16 @@ void UrRobotDriver::StartMoveJ(const plants::ArmVector& q, double speed_fraction
     movej_status_ = MoveJStatus::kFailed;
     return;  // no motion until Reset
   }
+  // A movej starts from rest: switching modes under a moving arm would start the profile from a
+  // speed movej does not plan for.
+  if (state_.qd.cwiseAbs().maxCoeff() > config_.movej_rest_speed) {
+    std::ostringstream s;
+    s << "movej refused: the arm is moving (largest joint speed " << state_.qd.cwiseAbs().maxCoeff()
+      << " rad/s, at rest below " << config_.movej_rest_speed << ")";
+    movej_status_ = MoveJStatus::kFailed;
+    LatchLocked("limits", s.str());
+    return;
+  }
   const RobotLimits& L = config_.limits;
   for (int i = 0; i < 6; ++i) {
     if (q[i] < L.q_min[i] || q[i] > L.q_max[i]) {
@@ -136,9 +146,10 @@ void UrRobotDriver::StartMoveJ(const plants::ArmVector& q, double speed_fraction
     }
   }
   if (L.tool_position) {
-    // movej is linear in joint space: sample the tool along that path.
+    // movej is linear in joint space: sample the tool along that path, every 0.01 rad of the
+    // largest joint change (a 2 pi base turn in 32 steps would move the tool ~26 cm per step).
     const plants::ArmVector q0 = state_.q;
-    constexpr int kSamples = 32;
+    const int kSamples = std::max(1, static_cast<int>(std::ceil((q - q0).cwiseAbs().maxCoeff() / 0.01)));
     for (int k = 0; k <= kSamples; ++k) {
       const double s = static_cast<double>(k) / kSamples;
       const plants::ArmVector qs = q0 + s * (q - q0);

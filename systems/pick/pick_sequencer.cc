@@ -46,8 +46,8 @@ void RequirePositive(const char* field, double value) {
   }
 }
 
-// The first metres of a straight lift are not checked against the cell: the pad starts on a
-// part lying on the bin floor, as the approach's unchecked end.
+// The first centimetre of a straight lift is not checked against the cell: the pad starts on a
+// part lying on the bin floor (the approach's last 5 mm go unchecked for the same reason).
 constexpr double kLiftUncheckedStart = 0.01;
 
 std::vector<Eigen::VectorXd> Reversed(std::vector<Eigen::VectorXd> path) {

@@ -121,6 +121,9 @@ TEST_F(RunCliTest, ReplayMistakesFailBeforeAnythingRuns) {
     TRACEPICK_EXPECT_THROWS_MESSAGE(tracepick::apps::RunRun(o, out, err), std::invalid_argument,
                                     "is the --record-in log being replayed");
   }
+  // A replay without the run's depth recording would run the diagram blind.
+  TRACEPICK_EXPECT_THROWS_MESSAGE(replay(cell, good), std::invalid_argument,
+                                  "camera.type is none: a replay needs the run's depth recording");
   TRACEPICK_EXPECT_THROWS_MESSAGE(replay("", "x.jsonl", "bullet"), std::invalid_argument, "--record-in: only with --plant replay");
   TRACEPICK_EXPECT_THROWS_MESSAGE(replay(cell, "x.jsonl", "hardware"), std::invalid_argument,
                                   "--record-in: only with --plant replay");

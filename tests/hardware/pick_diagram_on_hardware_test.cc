@@ -458,6 +458,45 @@ TEST_F(PickOnHardwareTest, ThePlannerTakesTheCellGeometryOfTheRun) {
   EXPECT_NEAR(p.y(), 0.7, 1e-3);
 }
 
+TEST_F(PickOnHardwareTest, TheRunCommandRefusesAMovejToHomeThroughTheBin) {
+  // A thick-walled bin around the tool at home: the straight joint move there would sweep the
+  // arm through it. Nothing moves; the error says why.
+  const Eigen::Vector3d p = tcp_->CalcPose(home_).translation();
+  const std::string cell = (dir_ / "cell.yaml").string();
+  std::ostringstream home;
+  for (int i = 0; i < 6; ++i) home << (i ? ", " : "") << std::setprecision(17) << home_[i];
+  std::ofstream(cell) << "control_period: 0.002\ncamera_period: 0.05\n"
+                      << "robot: {host: 127.0.0.1, rtde_port: " << robot_.rtde.port()
+                      << ", secondary_port: " << robot_.secondary.port()
+                      << ", joint_limits: ur10_default, background_cycle: false, missed_state_cycles: 50, command_timeout: 0.5"
+                      << ", home: [" << home.str() << "]}\n"
+                      << "gripper: {host: 127.0.0.1, port: " << modbus_.port() << ", timeout: 1.0}\n"
+                      << "camera: {type: replay, replay: frames.yaml}\n"
+                      << "tracepen: {source: replay, replay: pen.csv, calibration: pen.json}\n"
+                      << "cell: {bin: {inner_size: [0.02, 0.02, 2.0], wall_thickness: 0.4, position: [" << p.x() + 0.15
+                      << ", " << p.y() << ", -0.5]}}\n";
+  ArmVector start = home_;
+  start[0] += 0.4;
+  testing::UrTestController controller(&robot_, start);
+  controller.Run();
+  apps::RunOptions options;
+  options.plant = "hardware";
+  options.config = cell;
+  options.policy = "pen";
+  options.duration = 1.0;
+  std::ostringstream out, err;
+  std::string message;
+  try {
+    apps::RunRun(options, out, err);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  controller.Stop();
+  EXPECT_NE(message.find("robot.home: the movej from the arm's joints to home would hit the cell"), std::string::npos)
+      << message;
+  EXPECT_TRUE(controller.movejs().empty());
+}
+
 TEST_F(PickOnHardwareTest, TheRunCommandRefusesADriverOnItsOwnThread) {
   const std::string cell = (dir_ / "cell.yaml").string();
   std::ofstream(cell) << "robot: {host: 192.0.2.1, background_cycle: true}\n"

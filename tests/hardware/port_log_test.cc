@@ -118,6 +118,17 @@ TEST_F(PortLogTest, BadLogsNameTheLineAndWhatIsWrong) {
   Write(bad_cmd + "\n");
   TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPortLog(path_), std::runtime_error,
                                   ":1: 'joint_position_command' must be an array of 6 numbers, got 7 entries");
+  // Format 2 logs both commands, each within table 4.2.
+  Write(with_cmd + "\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPortLog(path_), std::runtime_error,
+                                  ":1: has one of joint_position_command and gripper_command without the other");
+  std::string fast = with_cmd;
+  fast.insert(fast.size() - 1,
+              ", \"gripper_command\": {\"inside_grip\": false, \"outside_grip\": false, \"speed_mm_s\": 500, "
+              "\"force_n\": 5, \"distance_mm\": 40, \"activate_module\": false, \"module_strength\": 255, \"pad\": \"L\"}");
+  Write(fast + "\n");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPortLog(path_), std::runtime_error, ":1: gripper_command: ");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(LoadPortLog(path_), std::runtime_error, "speed_mm_s");
 }
 
 // The timing rule: the update at t reads the line at t + h (the first of equal times) and

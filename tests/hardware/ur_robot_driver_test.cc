@@ -461,7 +461,22 @@ TEST_F(UrMoveJTest, APathLeavingTheWorkspaceIsRefused) {
   ArmVector target = ArmVector::Zero();
   target[0] = 0.8;
   TRACEPICK_EXPECT_THROWS_MESSAGE(driver->MoveJ(target, 0.5), std::runtime_error,
-                                  "movej refused: the tool leaves the workspace box at 65.625 % of the path: axis x");
+                                  "movej refused: the tool leaves the workspace box at 63.75 % of the path: axis x");
+}
+
+TEST_F(UrMoveJTest, AMovejFromAMovingArmIsRefused) {
+  UrTestRobot robot;
+  auto driver = robot.ConnectDriver(robot.Config(), ArmVector::Zero());
+  ArmVector qd = ArmVector::Zero();
+  qd[2] = 0.2;
+  robot.SendState(ArmVector::Zero(), 1, qd);
+  driver->Cycle();
+  ASSERT_FALSE(driver->fault().active) << driver->fault().message;
+  ArmVector target = ArmVector::Zero();
+  target[0] = 0.3;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(driver->MoveJ(target, 0.5), std::runtime_error,
+                                  "movej refused: the arm is moving (largest joint speed 0.2 rad/s");
+  EXPECT_EQ(driver->fault().source, "limits");
 }
 
 TEST(UrScriptTest, MovejRunsInAThreadTheMainLoopWatches) {

@@ -50,7 +50,7 @@ double MaxAbsQuadratic(double p0, double pm, double p1) {
 
 }  // namespace
 
-// Consecutive waypoints closer than this (rad, joint-space chord; <= 0.13 mm at the UR10's reach)
+// Consecutive waypoints closer than this (rad, joint-space chord; a few tenths of a mm at the tool)
 // are one: such a sample adds no geometry, but the Hermite piece through it bends the curve
 // within that length, and the path-speed bound sqrt(a / 2 |q''|) would crawl along the whole path
 // (a start reference 1e-7 rad from the first IK sample made a 4 cm lift take 52 s).

@@ -12,6 +12,7 @@
 #include "tracepick/perception/fcn/fcn_predictor.h"
 #include "tracepick/perception/fcn/network_pair_runner.h"
 #include "tracepick/systems/framework/testing/expect_throws.h"
+#include "fcn_test_images.h"
 #include "fake_network.h"
 
 namespace tracepick::perception {
@@ -19,21 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-FloatImage Ramp(int size) {
-  FloatImage image(size, size);
-  for (int v = 0; v < size; ++v)
-    for (int u = 0; u < size; ++u) image(v, u) = static_cast<float>((u + 2 * v) % 17) / 16.0f;
-  return image;
-}
-
-float MaxAbsDifference(const std::vector<FloatImage>& a, const std::vector<FloatImage>& b) {
-  EXPECT_EQ(a.size(), b.size());
-  float worst = 0.0f;
-  for (std::size_t c = 0; c < a.size() && c < b.size(); ++c) {
-    worst = std::max(worst, (a[c] - b[c]).cwiseAbs().maxCoeff());
-  }
-  return worst;
-}
+using testing::MaxAbsDifference;
+using testing::Ramp;
 
 float Range(const std::vector<FloatImage>& maps) {
   float range = 0.0f;

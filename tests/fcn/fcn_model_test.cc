@@ -12,6 +12,7 @@
 #include "tracepick/perception/fcn/fcn_model_file.h"
 #include "tracepick/perception/fcn/torchscript_model.h"
 #include "tracepick/systems/framework/testing/expect_throws.h"
+#include "fcn_test_images.h"
 #include "fcn_test_samples.h"
 
 namespace tracepick::perception {
@@ -26,18 +27,8 @@ fs::path TempDir(const std::string& name) {
   return dir;
 }
 
-FloatImage Ramp(int size) {
-  FloatImage image(size, size);
-  for (int v = 0; v < size; ++v)
-    for (int u = 0; u < size; ++u) image(v, u) = static_cast<float>((u + 2 * v) % 17) / 16.0f;
-  return image;
-}
-
-float MaxAbsDifference(const std::vector<FloatImage>& a, const std::vector<FloatImage>& b) {
-  float worst = 0.0f;
-  for (std::size_t c = 0; c < a.size(); ++c) worst = std::max(worst, (a[c] - b[c]).cwiseAbs().maxCoeff());
-  return worst;
-}
+using testing::MaxAbsDifference;
+using testing::Ramp;
 
 TEST(FcnArchitectureTest, DefaultIsTheThesisNineLayerNetWithAbout67kParameters) {
   const FcnArchitecture arch = FcnArchitecture::Default();

@@ -135,6 +135,23 @@ class PickOnHardwareTest : public ::testing::Test {
     };
     return o;
   }
+  // cell.yaml of a real-time run on the peers with robot.home = home_ (+ `robot_extra` keys inside
+  // robot:, + `tail` sections); returns its path.
+  std::string WriteCellWithHome(const std::string& robot_extra, const std::string& tail) const {
+    const std::string cell = (dir_ / "cell.yaml").string();
+    std::ostringstream home;
+    for (int i = 0; i < 6; ++i) home << (i ? ", " : "") << std::setprecision(17) << home_[i];
+    std::ofstream(cell) << "control_period: 0.002\ncamera_period: 0.05\n"
+                        << "robot: {host: 127.0.0.1, rtde_port: " << robot_.rtde.port()
+                        << ", secondary_port: " << robot_.secondary.port()
+                        << ", joint_limits: ur10_default, background_cycle: false, missed_state_cycles: 50, command_timeout: 0.5"
+                        << ", home: [" << home.str() << "]" << robot_extra << "}\n"
+                        << "gripper: {host: 127.0.0.1, port: " << modbus_.port() << ", timeout: 1.0}\n"
+                        << "camera: {type: replay, replay: frames.yaml}\n"
+                        << "tracepen: {source: replay, replay: pen.csv, calibration: pen.json}\n"
+                        << tail;
+    return cell;
+  }
   apps::HardwarePickRun MakeRun(const RobotLimits& limits, int cycles, const std::string& policy = "pen") {
     diagrams::PickSimulationConfig pick;
     pick.policy = diagrams::ParseProposerPolicy(policy);
@@ -267,19 +284,9 @@ TEST_F(PickOnHardwareTest, AnInterruptStopsTheArmAtOnce) {
 // the touch at 1 s, the capture and the approach), so the asserts are on what the peers and the
 // files saw, not on timing.
 TEST_F(PickOnHardwareTest, TheRunCommandDrivesTheCellOfItsConfigInRealTime) {
-  const std::string cell = (dir_ / "cell.yaml").string();
   // The arm starts away from home (where the operator left it): the run moves it there with a
   // movej first, which the controller executes at the registers' speed.
-  std::ostringstream home;
-  for (int i = 0; i < 6; ++i) home << (i ? ", " : "") << std::setprecision(17) << home_[i];
-  std::ofstream(cell) << "control_period: 0.002\ncamera_period: 0.05\n"
-                      << "robot: {host: 127.0.0.1, rtde_port: " << robot_.rtde.port()
-                      << ", secondary_port: " << robot_.secondary.port()
-                      << ", joint_limits: ur10_default, background_cycle: false, missed_state_cycles: 50, command_timeout: 0.5"
-                      << ", home: [" << home.str() << "], movej_speed: 0.5}\n"
-                      << "gripper: {host: 127.0.0.1, port: " << modbus_.port() << ", timeout: 1.0}\n"
-                      << "camera: {type: replay, replay: frames.yaml}\n"
-                      << "tracepen: {source: replay, replay: pen.csv, calibration: pen.json}\n";
+  const std::string cell = WriteCellWithHome(", movej_speed: 0.5", "");
   ArmVector start = home_;
   start[0] += 0.4;
   start[3] -= 0.2;
@@ -462,19 +469,10 @@ TEST_F(PickOnHardwareTest, TheRunCommandRefusesAMovejToHomeThroughTheBin) {
   // A thick-walled bin around the tool at home: the straight joint move there would sweep the
   // arm through it. Nothing moves; the error says why.
   const Eigen::Vector3d p = tcp_->CalcPose(home_).translation();
-  const std::string cell = (dir_ / "cell.yaml").string();
-  std::ostringstream home;
-  for (int i = 0; i < 6; ++i) home << (i ? ", " : "") << std::setprecision(17) << home_[i];
-  std::ofstream(cell) << "control_period: 0.002\ncamera_period: 0.05\n"
-                      << "robot: {host: 127.0.0.1, rtde_port: " << robot_.rtde.port()
-                      << ", secondary_port: " << robot_.secondary.port()
-                      << ", joint_limits: ur10_default, background_cycle: false, missed_state_cycles: 50, command_timeout: 0.5"
-                      << ", home: [" << home.str() << "]}\n"
-                      << "gripper: {host: 127.0.0.1, port: " << modbus_.port() << ", timeout: 1.0}\n"
-                      << "camera: {type: replay, replay: frames.yaml}\n"
-                      << "tracepen: {source: replay, replay: pen.csv, calibration: pen.json}\n"
-                      << "cell: {bin: {inner_size: [0.02, 0.02, 2.0], wall_thickness: 0.4, position: [" << p.x() + 0.15
-                      << ", " << p.y() << ", -0.5]}}\n";
+  std::ostringstream bin;
+  bin << "cell: {bin: {inner_size: [0.02, 0.02, 2.0], wall_thickness: 0.4, position: [" << p.x() + 0.15 << ", "
+      << p.y() << ", -0.5]}}\n";
+  const std::string cell = WriteCellWithHome("", bin.str());
   ArmVector start = home_;
   start[0] += 0.4;
   testing::UrTestController controller(&robot_, start);

@@ -176,22 +176,6 @@ class InterruptHandlers {
   void (*previous_term_)(int);
 };
 
-// Throws std::runtime_error naming the step and joints when the straight joint-space move
-// q_a -> q_b (sampled every 0.01 rad of the largest joint change) collides with the cell.
-void CheckStraightJointMove(const pick::PickMotionPlanner& cell, const motion::Vector6d& q_a, const motion::Vector6d& q_b) {
-  const int steps = std::max(1, static_cast<int>(std::ceil((q_b - q_a).cwiseAbs().maxCoeff() / 0.01)));
-  for (int k = 0; k <= steps; ++k) {
-    const motion::Vector6d q = q_a + (q_b - q_a) * (static_cast<double>(k) / steps);
-    if (!cell.IsCollisionFree(q)) {
-      std::ostringstream message;
-      message << "robot.home: the movej from the arm's joints to home would hit the cell (table, bin) at "
-              << 100.0 * k / steps << " % of the way, joints [" << q.transpose()
-              << "]; move the arm clear by hand first, or choose another home";
-      throw std::runtime_error(message.str());
-    }
-  }
-}
-
 int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err) {
   if (options.config.empty()) throw std::invalid_argument("--config: --plant hardware needs the cell's cell.yaml");
   if (!options.record_in.empty()) throw std::invalid_argument("--record-in: only with --plant replay");
@@ -238,7 +222,11 @@ int RunHardware(const RunOptions& options, std::ostream& out, std::ostream& err)
     // movej goes straight in joint space: refuse it where that sweeps the arm, gripper or camera
     // through the table or the bin (the operator may have left the arm over or in it).
     const pick::PickMotionPlanner cell_model(model, diagrams::MakeCellChecker(model, cell.geometry, 0.0));
-    CheckStraightJointMove(cell_model, ur->state().q, *cell.home_q);
+    std::string collision;
+    if (!cell_model.IsStraightMoveFree(ur->state().q, *cell.home_q, &collision)) {
+      throw std::runtime_error("robot.home: the movej from the arm's joints to home would hit the cell (table, bin): " +
+                               collision + "; move the arm clear by hand first, or choose another home");
+    }
     out << "moving to robot.home with movej at " << 100 * cell.movej_speed << " % of the " << cell.joint_limits
         << " limits\n";
     out.flush();

@@ -42,7 +42,7 @@ torch::Tensor FcnModuleImpl::forward(torch::Tensor x) {
         break;
       case Kind::kUpsample: {
         // align_corners = true as GG-CNN2's nn.UpsamplingBilinear2d. In float32 always: this
-        // libtorch's bfloat16 bilinear kernel is 2-3x slower than converting there and back.
+        // libtorch's bfloat16 bilinear kernel is 2x slower (0.50 vs 0.24 ms at 78 -> 156 px), conversions included.
         const auto type = x.scalar_type();
         x = F::interpolate(x.to(torch::kFloat32), F::InterpolateFuncOptions()
                                                       .size(sizes.back())

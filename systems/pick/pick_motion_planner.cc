@@ -101,7 +101,7 @@ FrameIk PickMotionPlanner::Solve(const std::string& frame, const Eigen::Isometry
 
 JointPath PickMotionPlanner::PlanLine(const std::string& frame, const Eigen::Isometry3d& X_a,
                                       const Eigen::Isometry3d& X_b, const motion::Vector6d& q_a,
-                                      bool check_collisions, double unchecked_end) const {
+                                      bool check_collisions, double unchecked_end, double unchecked_start) const {
   JointPath path;
   path.dense = true;
   const motion::CartesianLineResult line =
@@ -112,12 +112,16 @@ JointPath PickMotionPlanner::PlanLine(const std::string& frame, const Eigen::Iso
   }
   if (check_collisions) {
     const double length = (X_b.translation() - X_a.translation()).norm();
-    const double checked = length > 0.0 ? std::max(0.0, 1.0 - unchecked_end / length) : 1.0;
-    const size_t n = std::max<size_t>(1, static_cast<size_t>(std::floor(checked * (line.waypoints.size() - 1))) + 1);
+    const double checked_to = length > 0.0 ? std::max(0.0, 1.0 - unchecked_end / length) : 1.0;
+    const double checked_from = length > 0.0 ? std::min(1.0, unchecked_start / length) : 0.0;
+    const size_t last = line.waypoints.size() - 1;
+    const size_t end = std::max<size_t>(1, static_cast<size_t>(std::floor(checked_to * last)) + 1);
+    const size_t begin = std::min(end - 1, static_cast<size_t>(std::ceil(checked_from * last)));
+    const size_t n = end - begin;
     std::lock_guard<std::mutex> lock(shared_->mutex);
     Eigen::MatrixXd positions(shared_->checker.num_positions(), static_cast<Eigen::Index>(n));
     for (size_t i = 0; i < n; ++i) {
-      positions.col(static_cast<Eigen::Index>(i)) = shared_->WithFingers(line.waypoints[i], options_.finger_position);
+      positions.col(static_cast<Eigen::Index>(i)) = shared_->WithFingers(line.waypoints[begin + i], options_.finger_position);
     }
     const motion::PathCheckResult check = shared_->checker.CheckTrajectory(positions, options_.check_step);
     if (check.in_collision) {
@@ -129,6 +133,17 @@ JointPath PickMotionPlanner::PlanLine(const std::string& frame, const Eigen::Iso
   path.reason = "ok";
   path.waypoints = line.waypoints;
   return path;
+}
+
+bool PickMotionPlanner::IsStraightMoveFree(const motion::Vector6d& q_a, const motion::Vector6d& q_b,
+                                           std::string* why) const {
+  std::lock_guard<std::mutex> lock(shared_->mutex);
+  Eigen::MatrixXd positions(shared_->checker.num_positions(), 2);
+  positions.col(0) = shared_->WithFingers(q_a, options_.finger_position);
+  positions.col(1) = shared_->WithFingers(q_b, options_.finger_position);
+  const motion::PathCheckResult check = shared_->checker.CheckTrajectory(positions, options_.check_step);
+  if (check.in_collision && why) *why = check.collision.ToString();
+  return !check.in_collision;
 }
 
 JointPath PickMotionPlanner::PlanJoint(const motion::Vector6d& q_a, const motion::Vector6d& q_b,

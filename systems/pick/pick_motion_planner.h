@@ -76,10 +76,15 @@ class PickMotionPlanner {
   /// Whether q (with the fingers at finger_position) is free of collisions.
   bool IsCollisionFree(const motion::Vector6d& q) const;
   /// The straight line of `frame` from X_a (= FK(q_a)) to X_b as dense IK samples, checked for
-  /// collisions unless check_collisions is false; the last `unchecked_end` metres are not checked
-  /// (the pad meets the part there, which may lie on the bin floor).
+  /// collisions unless check_collisions is false; the last `unchecked_end` metres (an approach:
+  /// the pad meets the part there, which may lie on the bin floor) and the first
+  /// `unchecked_start` metres (a lift from there) are not checked.
   JointPath PlanLine(const std::string& frame, const Eigen::Isometry3d& X_a, const Eigen::Isometry3d& X_b,
-                     const motion::Vector6d& q_a, bool check_collisions = true, double unchecked_end = 0.0) const;
+                     const motion::Vector6d& q_a, bool check_collisions = true, double unchecked_end = 0.0,
+                     double unchecked_start = 0.0) const;
+  /// Whether the straight joint-space move q_a -> q_b (what a movej does) is free of the cell,
+  /// checked as a path (check_step); `why` gets the collision when it is not.
+  bool IsStraightMoveFree(const motion::Vector6d& q_a, const motion::Vector6d& q_b, std::string* why = nullptr) const;
   /// A collision-free joint path q_a -> q_b: straight when free, else around the obstacles
   /// (seeded OMPL RRTConnect, motion::PlanCollisionFreePath).
   JointPath PlanJoint(const motion::Vector6d& q_a, const motion::Vector6d& q_b, std::uint64_t seed) const;

@@ -25,7 +25,6 @@ struct PickSequencer::State {
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
   bool lifted_clear{false};    // the lift's first, straight part is done
-  bool approach_braked{false}; // the pad sealed before the approach's end: the arm was braked
   PickCause attempt_failure{PickCause::kOk};
   std::string attempt_message;
 };
@@ -332,14 +331,12 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (!motion_done()) return;
       if (plan().tool == GraspTool::kSuction) s->gripper.activate_module = true;  // seals on contact
       request_motion(plan().approach, true, config_.approach_speed);
-      s->approach_braked = false;
       enter(PickPhase::kApproach, 30.0);
       return;
     case PickPhase::kApproach:
       // A guarded approach: once the pad seals, pressing on to the planned end (it lies a depth
       // error below the surface the camera saw) only pushes and drags the part; brake.
-      if (plan().tool == GraspTool::kSuction && gripper.sealed && !s->approach_braked) {
-        s->approach_braked = true;
+      if (plan().tool == GraspTool::kSuction && gripper.sealed && !s->request.stop) {
         request_stop();
         return;
       }
@@ -368,14 +365,10 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
           const Eigen::Isometry3d X_end = motion_->CalcFramePose(plan().tcp_frame(), q_rest);
           Eigen::Isometry3d X_up = X_end;
           X_up.translation().z() += (plan().X_RT_pre.translation() - plan().X_RT.translation()).norm();
-          const JointPath line = motion_->PlanLine(plan().tcp_frame(), X_end, X_up, q_rest, false);
-          // The first samples touch the part's support (the bin floor); the rest must be free.
-          const auto collides = [&](const Eigen::VectorXd& w) {
-            return (motion_->CalcFramePose(plan().tcp_frame(), w).translation() - X_end.translation()).norm() >
-                       kLiftUncheckedStart &&
-                   !motion_->IsCollisionFree(w);
-          };
-          if (line.ok && std::none_of(line.waypoints.begin(), line.waypoints.end(), collides)) out_path = line.waypoints;
+          // Its start touches the part's support (the bin floor), unchecked; the rest must be free.
+          const JointPath line =
+              motion_->PlanLine(plan().tcp_frame(), X_end, X_up, q_rest, true, 0.0, kLiftUncheckedStart);
+          if (line.ok) out_path = line.waypoints;
         }
         request_motion(out_path, true, config_.lift_speed * PayloadSpeedFactor(plan()));
         s->lifted_clear = false;

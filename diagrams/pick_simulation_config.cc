@@ -103,7 +103,7 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
 
   const YAML::Node gripper = root["gripper"];
   r.Keys(gripper, "gripper", {"policy", "pad", "jaw_quality_weight", "suction_press", "pad_flatness_rms", "jaw_force_n",
-                              "min_pad_force_n", "max_roi_distance"});
+                              "min_pad_force_n", "max_roi_distance", "max_roi_surface_distance"});
   if (gripper && gripper["policy"]) {
     r.Get(gripper, "policy", "gripper", &text_value);
     try {
@@ -126,6 +126,7 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(gripper, "jaw_force_n", "gripper", &c.sequencer.jaw_force_n);
   r.Get(gripper, "min_pad_force_n", "gripper", &c.planner.min_pad_holding_force);
   r.Get(gripper, "max_roi_distance", "gripper", &c.planner.max_roi_distance);
+  r.Get(gripper, "max_roi_surface_distance", "gripper", &c.planner.max_roi_surface_distance);
 
   const YAML::Node poses = root["poses"];
   r.Keys(poses, "poses", {"view_height", "lift_height", "pre_grasp_distance", "place", "place_tolerance"});
@@ -147,13 +148,15 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
 
   const YAML::Node seq = root["sequencer"];
   r.Keys(seq, "sequencer", {"max_attempts", "max_touches", "max_captures", "touch_timeout", "seal_timeout",
-                            "jaw_close_timeout", "settle_time", "release_time"});
+                            "jaw_close_timeout", "jaw_settle_time", "jaw_loss_time", "settle_time", "release_time"});
   r.Get(seq, "max_attempts", "sequencer", &c.sequencer.max_attempts);
   r.Get(seq, "max_touches", "sequencer", &c.sequencer.max_touches);
   r.Get(seq, "max_captures", "sequencer", &c.sequencer.max_captures);
   r.Get(seq, "touch_timeout", "sequencer", &c.sequencer.touch_timeout);
   r.Get(seq, "seal_timeout", "sequencer", &c.sequencer.seal_timeout);
   r.Get(seq, "jaw_close_timeout", "sequencer", &c.sequencer.jaw_close_timeout);
+  r.Get(seq, "jaw_settle_time", "sequencer", &c.sequencer.jaw_settle_time);
+  r.Get(seq, "jaw_loss_time", "sequencer", &c.sequencer.jaw_loss_time);
   r.Get(seq, "settle_time", "sequencer", &c.sequencer.settle_time);
   r.Get(seq, "release_time", "sequencer", &c.sequencer.release_time);
 

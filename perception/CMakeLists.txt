@@ -4,7 +4,8 @@ target_sources(tracepick PRIVATE
   color_image.cc
   depth_image.cc
   image_io.cc
-  label_image.cc)
+  label_image.cc
+  surface_region.cc)
 # Dataset I/O, labels, preprocessing, metrics (core library, OpenCV for image files).
 add_subdirectory(dataset)
 add_subdirectory(labels)

@@ -59,6 +59,8 @@ void GraspPlannerConfig::Validate() const {
   RequireNonNegative("descent_distance", descent_distance);
   RequirePositive("max_roi_distance", max_roi_distance);
   RequirePositive("max_roi_height_step", max_roi_height_step);
+  RequireNonNegative("max_roi_surface_distance", max_roi_surface_distance);
+  surface_region.Validate();
   RequireNonNegative("min_pad_holding_force", min_pad_holding_force);
   RequirePositive("pad_pressure_difference", pad_pressure_difference);
   if (!(std::abs(suction_press) <= 0.005)) {
@@ -179,32 +181,49 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
                      to_string(config_.gripper) + "' may use";
     return result;
   }
-  // The surface point the operator touched (the near depths around the ROI pixel), if known.
+  // The surface point the operator touched (the near depths around the ROI pixel), if known, and
+  // the face it lies on.
   std::optional<Eigen::Vector3d> roi_point;
+  std::optional<perception::SurfaceRegion> roi_region;
   if (roi_center && roi_center->allFinite()) {
     const int u = static_cast<int>(std::lround(roi_center->x())), v = static_cast<int>(std::lround(roi_center->y()));
     // The near tenth of the depths within 8 px (~9 mm at 0.45 m) of the pixel: the touched
     // part's surface, not the floor seen through a bore or past an edge the pen point lies
     // close to (the tracker's few millimetres of error put it there often), and not a lone
     // speckle.
-    std::vector<float> depths;
+    struct Sample {
+      float depth;
+      int u, v;
+    };
+    std::vector<Sample> samples;
     for (int dv = -8; dv <= 8; ++dv) {
       for (int du = -8; du <= 8; ++du) {
-        if (du * du + dv * dv <= 64 && frame->depth.IsValid(u + du, v + dv)) depths.push_back(frame->depth(u + du, v + dv));
+        if (du * du + dv * dv <= 64 && frame->depth.IsValid(u + du, v + dv)) {
+          samples.push_back({frame->depth(u + du, v + dv), u + du, v + dv});
+        }
       }
     }
-    if (!depths.empty()) {
-      auto near = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 10);
-      std::nth_element(depths.begin(), near, depths.end());
-      roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), *near, frame->X_RC, frame->intrinsics);
+    if (!samples.empty()) {
+      auto near = samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 10);
+      std::nth_element(samples.begin(), near, samples.end(),
+                       [](const Sample& a, const Sample& b) { return a.depth < b.depth; });
+      roi_point = perception::PixelToRobotPoint(roi_center->x(), roi_center->y(), near->depth, frame->X_RC,
+                                                frame->intrinsics);
+      perception::SurfaceRegionOptions region = config_.surface_region;
+      region.max_radius_px = static_cast<int>(std::ceil(config_.max_roi_surface_distance * frame->intrinsics.fx() / near->depth));
+      roi_region.emplace(frame->depth, near->u, near->v, region);
     }
   }
-  // Why a surface point is not on the touched part (too far, or a step to another surface), or "".
-  const auto off_roi = [&](const Eigen::Vector3d& p_RS) -> std::string {
+  // Why a surface point (at pixel u, v) is not on the touched part (too far, or a step to
+  // another surface), or "".
+  const auto off_roi = [&](const Eigen::Vector3d& p_RS, double u, double v) -> std::string {
     if (!roi_point) return "";
-    if ((p_RS - *roi_point).norm() > config_.max_roi_distance) {
-      return Mm((p_RS - *roi_point).norm()) + " from the touched point (more than " + Mm(config_.max_roi_distance) +
-             "): likely another part";
+    const double distance = (p_RS - *roi_point).norm();
+    if (distance > config_.max_roi_distance &&
+        !(distance <= config_.max_roi_surface_distance &&
+          roi_region->Contains(static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v))))) {
+      return Mm(distance) + " from the touched point (more than " + Mm(config_.max_roi_distance) +
+             ", and not on the touched surface within " + Mm(config_.max_roi_surface_distance) + "): likely another part";
     }
     if (std::abs(p_RS.z() - roi_point->z()) > config_.max_roi_height_step) {
       return Mm(p_RS.z() - roi_point->z()) + " above the touched point (more than +-" +
@@ -219,10 +238,10 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
     if (option.jaw) {
       plan = PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why);
       // The jaw's surface point is known only once solved.
-      if (plan && !(why = off_roi(plan->p_RS)).empty()) plan.reset();
+      if (plan && !(why = off_roi(plan->p_RS, plan->u, plan->v)).empty()) plan.reset();
     } else if (!fits[option.index]) {
       why = fit_why[option.index];
-    } else if ((why = off_roi(fits[option.index]->solved.p_RT)).empty()) {
+    } else if ((why = off_roi(fits[option.index]->solved.p_RT, fits[option.index]->u, fits[option.index]->v)).empty()) {
       // The pad's point is the fitted one: refused before any IK when it is off the part.
       plan = PlanSuction(candidates.suction[option.index], option.index, *fits[option.index], *frame, q, &why);
     }

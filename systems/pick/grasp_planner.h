@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "tracepick/perception/grasp_candidates.h"
+#include "tracepick/perception/surface_region.h"
 #include "tracepick/plants/plant_ports.h"
 #include "tracepick/systems/framework/leaf_system.h"
 #include "tracepick/systems/pick/depth_clearance.h"
@@ -96,6 +97,8 @@ struct GraspPlannerConfig {
   /// apart out to pad_search_radius (m) around it, 8 directions each; the nearest fit is used.
   double pad_search_radius{0.012};
   double pad_search_step{0.004};
+  /// How the touched surface is told apart from its neighbours in the depth image (below).
+  perception::SurfaceRegionOptions surface_region;
   /// Suction candidates' scores are multiplied by these for the pad that fits them, so a
   /// candidate the 30 mm pad fits comes before a slightly better one only a small pad fits:
   /// the 10 mm pad holds 1/9 of the force and 1/27 of the peel moment of the 30 mm one.
@@ -130,6 +133,10 @@ struct GraspPlannerConfig {
   /// farther than this (m) from the surface point under the ROI pixel is refused — the operator
   /// chose this part, and a point this far off is likely on a neighbour.
   double max_roi_distance{0.03};
+  /// ... unless it lies on the touched surface (the perception::SurfaceRegion of the touched
+  /// point) and within this distance (m): a 130 mm gearwheel has good points farther off than a
+  /// neighbour's.
+  double max_roi_surface_distance{0.08};
   /// ... or whose surface point lies more than this (m) deeper or higher than the touched point
   /// (along R's z): a step down to the floor or up onto a neighbour.
   double max_roi_height_step{0.02};

@@ -25,6 +25,8 @@ struct PickSequencer::State {
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
   bool lifted_clear{false};    // the lift's first, straight part is done
+  double held_since{NAN};      // since when the gripper has reported the part without a break
+  double lost_since{NAN};      // since when a lifted part has not been reported
   PickCause attempt_failure{PickCause::kOk};
   std::string attempt_message;
 };
@@ -41,6 +43,13 @@ void RequireScale(const char* field, double value) {
 void RequirePositive(const char* field, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("PickSequencerConfig: ") + field + " must be positive and finite, got " +
+                                std::to_string(value));
+  }
+}
+
+void RequireNonNegative(const char* field, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("PickSequencerConfig: ") + field + " must be >= 0 and finite, got " +
                                 std::to_string(value));
   }
 }
@@ -85,6 +94,8 @@ void PickSequencerConfig::Validate() const {
   RequirePositive("seal_timeout", seal_timeout);
   RequirePositive("jaw_close_timeout", jaw_close_timeout);
   RequirePositive("jaw_min_width", jaw_min_width);
+  RequireNonNegative("jaw_settle_time", jaw_settle_time);
+  RequireNonNegative("jaw_loss_time", jaw_loss_time);
   if (max_attempts < 1) throw std::invalid_argument("PickSequencerConfig: max_attempts must be >= 1");
   if (max_touches < 1) throw std::invalid_argument("PickSequencerConfig: max_touches must be >= 1");
   if (max_captures < 1) throw std::invalid_argument("PickSequencerConfig: max_captures must be >= 1");
@@ -187,6 +198,24 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
   auto plan = [&]() -> const GraspPlan& { return out.plans->plans[static_cast<size_t>(s->attempt)]; };
   auto held = [&]() {
     return plan().tool == GraspTool::kSuction ? gripper.sealed : gripper.object_detected;
+  };
+  // Whether the gripper has reported the part for at least `duration` without a break.
+  auto held_for = [&](double duration) {
+    if (!held()) {
+      s->held_since = NAN;
+      return false;
+    }
+    if (std::isnan(s->held_since)) s->held_since = t;
+    return t - s->held_since >= duration - 1e-9;
+  };
+  // Whether the gripper has not reported the part for at least `duration`.
+  auto lost_for = [&](double duration) {
+    if (held()) {
+      s->lost_since = NAN;
+      return false;
+    }
+    if (std::isnan(s->lost_since)) s->lost_since = t;
+    return t - s->lost_since >= duration - 1e-9;
   };
   // Try plan i: gripper set for it, joint path to its pre-grasp pose.
   auto start_attempt = [&](int i) -> bool {
@@ -343,38 +372,52 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (!motion_done()) return;
       if (plan().tool == GraspTool::kJaw) {
         s->gripper.distance_mm = 0;  // close onto the part, force-limited
+        s->held_since = NAN;
         enter(PickPhase::kGrip, config_.jaw_close_timeout + 1.0);
       } else {
+        s->held_since = NAN;
         enter(PickPhase::kGrip, config_.seal_timeout + 1.0);
       }
       return;
     case PickPhase::kGrip: {
       const bool suction = plan().tool == GraspTool::kSuction;
       const double waited = t - s->phase_start;
-      if (held()) {
+      if (held_for(suction ? 0.0 : config_.jaw_settle_time)) {
         out.grip_point_R = motion_->CalcFramePose(plan().tcp_frame(), q).translation();
         out.attached_part_id = gripper.attached_part_id;
-        // Lift in two parts: first a straight line, then a joint move up over the rim (below).
-        // A jaw backs out the way it came in. A pad lifts straight up, by the approach's length:
-        // backing out along a tilted approach pushed the part into what it leaned on (a plate on
-        // the bin wall, a housing on its neighbour) until the seal peeled (lift drops 16 -> 9 in
-        // 100 trials). Where the robot would hit the cell on the way up, it backs out.
+        // A jaw backs out the way it came in, then a joint move takes it up over the rim (below).
+        // A pad lifts straight up: backing out along a tilted approach pushed the part into what
+        // it leaned on (a plate on the bin wall, a housing on its neighbour) until the seal peeled
+        // (lift drops 16 -> 9 in 100 trials), and the joint move's arc dragged a held gearwheel's
+        // edge along the bin wall until it peeled (2 of 100): the line goes all the way up where
+        // it can. Where it cannot, it rises by the approach's length before the joint move; where
+        // the robot would hit the cell on the way up, it backs out.
         std::vector<Eigen::VectorXd> out_path = Reversed(plan().approach);
+        bool clear = false;
         if (suction) {
           const motion::Vector6d q_rest = status.rest_position.size() == 6 ? motion::Vector6d(status.rest_position) : q;
           const Eigen::Isometry3d X_end = motion_->CalcFramePose(plan().tcp_frame(), q_rest);
-          Eigen::Isometry3d X_up = X_end;
-          X_up.translation().z() += (plan().X_RT_pre.translation() - plan().X_RT.translation()).norm();
+          const double rise = (plan().X_RT_pre.translation() - plan().X_RT.translation()).norm();
+          Eigen::Isometry3d X_top = X_end, X_up = X_end;
+          X_top.translation().z() = std::max(X_end.translation().z() + rise + config_.lift_height, config_.min_lift_z);
+          X_up.translation().z() += rise;
           // Its start touches the part's support (the bin floor), unchecked; the rest must be free.
-          const JointPath line =
-              motion_->PlanLine(plan().tcp_frame(), X_end, X_up, q_rest, true, 0.0, kLiftUncheckedStart);
-          if (line.ok) out_path = line.waypoints;
+          for (const Eigen::Isometry3d* X_b : {&X_top, &X_up}) {
+            const JointPath line =
+                motion_->PlanLine(plan().tcp_frame(), X_end, *X_b, q_rest, true, 0.0, kLiftUncheckedStart);
+            if (!line.ok) continue;
+            out_path = line.waypoints;
+            clear = X_b == &X_top;
+            break;
+          }
         }
         request_motion(out_path, true, config_.lift_speed * PayloadSpeedFactor(plan()));
-        s->lifted_clear = false;
+        s->lifted_clear = clear;
+        s->lost_since = NAN;
         enter(PickPhase::kLift, 30.0);
         return;
       }
+      if (held()) return;  // settling
       if (suction && waited >= config_.seal_timeout) {
         attempt_failed(PickCause::kNoSeal, "the vacuum did not seal within " + std::to_string(config_.seal_timeout) + " s");
       } else if (!suction && (waited >= config_.jaw_close_timeout ||
@@ -390,7 +433,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     case PickPhase::kLift:
     case PickPhase::kTransfer: {
       const bool lifting = out.phase == PickPhase::kLift;
-      if (!held()) {
+      if (lost_for(plan().tool == GraspTool::kSuction ? 0.0 : config_.jaw_loss_time)) {
         finish(false, lifting ? PickCause::kDroppedInLift : PickCause::kDroppedInTransfer,
                std::string("the gripper lost the part while ") + (lifting ? "lifting" : "moving to the place pose"));
         return;

@@ -38,14 +38,23 @@ struct PickSequencerConfig {
   double seal_timeout{0.4};         ///< s after the approach for the vacuum to seal
   double jaw_close_timeout{1.5};    ///< s for the jaw to close on the part
   double jaw_min_width{0.002};      ///< m: a jaw closed below this holds nothing
+  /// s the jaw must report the part continuously before the lift: its object detection (fingers
+  /// stalled on the part at full force) comes and goes while the closing fingers still push the
+  /// part into place; lifting at the first report lifted a part that was still sliding.
+  double jaw_settle_time{0.05};
+  /// s without the jaw's object detection before a lifted or carried part counts as dropped
+  /// (a single step's flicker of a held part is not a drop; a dropped part never comes back).
+  double jaw_loss_time{0.02};
   int jaw_force_n{10};              ///< 1-10 N (table 4.2)
   int jaw_speed_mm_s{120};          ///< 2-120 mm/s
   /// Speed scales (0, 1] of the motions: approach and retreat, lift, transfer, other moves.
   /// Lift and transfer with the M / S pad run at a further 0.6 / 0.4 of theirs (smaller pads
-  /// hold less and peel sooner).
+  /// hold less and peel sooner). The lift and the transfer run at the arm's limits: in 100
+  /// trials, 0.4 and 0.5 of them dropped no fewer parts (9 + 1 against 10 + 0) and took 2.1 s
+  /// longer per cycle; the pads hold the inertia, what peels them is a part caught by another.
   double approach_speed{0.4};
-  double lift_speed{0.4};
-  double transfer_speed{0.5};
+  double lift_speed{1.0};
+  double transfer_speed{1.0};
   double move_speed{1.0};
   /// Throws std::invalid_argument naming the field and value.
   void Validate() const;

@@ -115,7 +115,13 @@ void TrajectoryBlock::Update(const Context& context, State* next) const {
     motion.status.sequence = request->sequence;
     motion.status.message.clear();
     if (running && motion.path) {
-      motion.path = motion.path->BrakedAt(now - motion.start_time);
+      // A guarded stop brakes at the arm's limits, not at the gentle approach's scaled ones
+      // (those stopped a sealed pad 1.7 mm further on, pressing the part into the floor).
+      const Eigen::MatrixXd& points = motion.path->waypoints();
+      std::vector<Eigen::VectorXd> waypoints;
+      for (Eigen::Index k = 0; k < points.cols(); ++k) waypoints.emplace_back(points.col(k));
+      const double full = motion::PathTrajectory(waypoints, limits_).max_path_acceleration();
+      motion.path = motion.path->BrakedAt(now - motion.start_time, full);
       motion.status.state = motion.RunningAt(now) ? JointMotionStatus::State::kMoving : JointMotionStatus::State::kDone;
       motion.status.start_time = motion.start_time;
       motion.status.duration = motion.duration();

@@ -165,6 +165,44 @@ TEST(GraspPlannerTest, RanksACandidateTheLargePadFitsFirst) {
   EXPECT_NEAR(plans.plans[1].score, 0.9 * config.pad_weight_medium, 1e-9);
 }
 
+// The operator touched one end of a 120 x 40 mm box top; the candidate lies 60 mm off, at its
+// other end: farther than max_roi_distance, but on the touched surface. Cut in two by a 10 mm gap
+// (two parts side by side, at one height), the same candidate is on a neighbour and refused.
+TEST(GraspPlannerTest, AcceptsAFarCandidateOnTheTouchedSurfaceOnly) {
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  const plants::CameraFrame whole = BoxFrame(0.12, 0.04);
+  plants::CameraFrame split = whole;
+  for (int v = 0; v < split.depth.height(); ++v) {
+    for (int u = 0; u < split.depth.width(); ++u) {
+      const Eigen::Vector3d p = perception::PixelToRobotPoint(u, v, split.depth(u, v), split.X_RC, split.intrinsics);
+      if (std::abs(p.x() - 0.6) < 0.005 && p.z() > 0.02) split.depth.set(u, v, 0.48f);  // the table through the gap
+    }
+  }
+  const Eigen::Vector2d touched = PixelOf(whole, {0.57, 0.3, 0.03});
+  const Eigen::Vector2d uv = PixelOf(whole, {0.63, 0.3, 0.03});
+  perception::GraspCandidates candidates;
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  ASSERT_GT(0.06, config.max_roi_distance);
+  const GraspPlans on_surface =
+      planner.Plan(candidates, std::make_shared<const plants::CameraFrame>(whole), Home(), touched);
+  ASSERT_TRUE(on_surface.ok()) << on_surface.message;
+  EXPECT_LT((on_surface.plans.front().p_RS - Eigen::Vector3d(0.63, 0.3, 0.03)).norm(), 0.002);
+  const GraspPlans neighbour =
+      planner.Plan(candidates, std::make_shared<const plants::CameraFrame>(split), Home(), touched);
+  EXPECT_EQ(neighbour.status, GraspPlans::Status::kNoFeasible);
+  ASSERT_EQ(neighbour.rejected.size(), 1u);
+  EXPECT_NE(neighbour.rejected.front().find("not on the touched surface"), std::string::npos) << neighbour.rejected.front();
+  // Beyond max_roi_surface_distance even the same surface is refused.
+  GraspPlannerConfig near = config;
+  near.max_roi_surface_distance = 0.05;
+  EXPECT_EQ(GraspPlanner(DefaultCellPlanner(), near)
+                .Plan(candidates, std::make_shared<const plants::CameraFrame>(whole), Home(), touched)
+                .status,
+            GraspPlans::Status::kNoFeasible);
+}
+
 TEST(GraspPlannerTest, ReportsDroppedFramesMissingCandidatesAndUnreachableOnes) {
   const GraspPlanner planner(DefaultCellPlanner());
   auto dropped = std::make_shared<plants::CameraFrame>(BoxFrame());
@@ -196,6 +234,13 @@ TEST(GraspPlannerTest, RejectsBadConfig) {
   config = GraspPlannerConfig{};
   config.max_plans = 0;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "max_plans");
+  config = GraspPlannerConfig{};
+  config.max_roi_surface_distance = -0.01;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
+                                  "max_roi_surface_distance");
+  config = GraspPlannerConfig{};
+  config.surface_region.max_step = 0.0f;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "max_step");
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(nullptr), std::invalid_argument, "null");
   TRACEPICK_EXPECT_THROWS_MESSAGE(ParseGripperPolicy("both"), std::invalid_argument, "suction-only");
   EXPECT_EQ(ParseGripperPolicy("jaw-only"), GripperPolicy::kJawOnly);

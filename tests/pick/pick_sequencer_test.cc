@@ -1,5 +1,7 @@
 #include "tracepick/systems/pick/pick_sequencer.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "pick_cell_fixture.h"
@@ -107,9 +109,16 @@ TEST(PickSequencerTest, NoTouchEndsInAPenTimeout) {
   EXPECT_NEAR(rig.outcome().end_time, 1.1, 1e-12);
 }
 
-// Drives the rig through touch, view, settle and capture to the approach of a suction plan whose
-// pre-grasp pose is home and whose approach moves joint 1 by 0.05 rad in 10 samples.
-void DriveToTheApproach(Rig* rig, double* t) {
+void FinishMotion(Rig* rig) {
+  JointMotionStatus done;
+  done.sequence = rig->h.Eval<JointMotionRequest>("motion_request").sequence;
+  done.state = JointMotionStatus::State::kDone;
+  rig->h.Fix("motion_status", done);
+}
+
+// Drives the rig through touch, view, settle and capture to the approach of a suction (or jaw)
+// plan whose pre-grasp pose is home and whose approach moves joint 1 by 0.05 rad in 10 samples.
+void DriveToTheApproach(Rig* rig, double* t, GraspTool tool = GraspTool::kSuction) {
   rig->StepAt(*t);  // asks for a touch
   Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
   X_PT.translation() = Eigen::Vector3d(0.7, 0.05, 0.1);
@@ -119,12 +128,7 @@ void DriveToTheApproach(Rig* rig, double* t) {
   roi.p_R = X_PT.translation();
   roi.in_view = true;
   rig->h.Fix("pen_roi", roi);
-  auto finish_motion = [&] {
-    JointMotionStatus done;
-    done.sequence = rig->h.Eval<JointMotionRequest>("motion_request").sequence;
-    done.state = JointMotionStatus::State::kDone;
-    rig->h.Fix("motion_status", done);
-  };
+  auto finish_motion = [&] { FinishMotion(rig); };
   rig->StepAt(*t += 0.002);  // -> move to view
   rig->StepAt(*t += 0.002);  // requests the view motion
   finish_motion();
@@ -132,7 +136,8 @@ void DriveToTheApproach(Rig* rig, double* t) {
   GraspPlans plans;
   plans.status = GraspPlans::Status::kOk;
   GraspPlan plan;
-  plan.tool = GraspTool::kSuction;
+  plan.tool = tool;
+  plan.jaw_opening_m = 0.03;
   plan.q_pre = plan.q_above = Home();
   plan.X_RT_pre.translation() = Eigen::Vector3d(0.0, 0.0, 0.04);  // the approach is 4 cm long
   for (int k = 0; k <= 10; ++k) {
@@ -150,7 +155,7 @@ void DriveToTheApproach(Rig* rig, double* t) {
   ASSERT_EQ(rig->outcome().phase, PickPhase::kApproach) << rig->outcome().message;
 }
 
-TEST(PickSequencerTest, APadThatSealsBeforeTheApproachEndsBrakesTheArm) {
+TEST(PickSequencerTest, APadThatSealsBeforeTheApproachEndsBrakesTheArmAndLiftsStraightUp) {
   Rig rig;
   double t = 0.0;
   DriveToTheApproach(&rig, &t);
@@ -187,12 +192,74 @@ TEST(PickSequencerTest, APadThatSealsBeforeTheApproachEndsBrakesTheArm) {
   EXPECT_FALSE(lift.stop);
   ASSERT_FALSE(lift.waypoints.empty());
   EXPECT_TRUE(systems::testing::VectorNear(lift.waypoints.front(), approach.waypoints[3], 1e-9));
-  // Straight up from there (tcp_s rises, keeps its x and y).
+  // Straight up from there (tcp_s rises, keeps its x and y), by the approach's length and the
+  // lift height in one line: no joint move after it, whose arc would drag the part sideways.
   const auto planner = DefaultCellPlanner();
   const Eigen::Vector3d p0 = planner->CalcFramePose("tcp_s", lift.waypoints.front()).translation();
   const Eigen::Vector3d p1 = planner->CalcFramePose("tcp_s", lift.waypoints.back()).translation();
-  EXPECT_NEAR(p1.z() - p0.z(), 0.04, 1e-6);
-  EXPECT_LT((p1 - p0).head<2>().norm(), 1e-6);
+  EXPECT_NEAR(p1.z() - p0.z(), 0.04 + Config().lift_height, 1e-6);
+  for (const Eigen::VectorXd& q : lift.waypoints) {
+    EXPECT_LT((planner->CalcFramePose("tcp_s", q).translation() - p0).head<2>().norm(), 1e-6);
+  }
+  rig.h.Fix(plants::port_names::kJointPosition, lift.waypoints.back());
+  FinishMotion(&rig);
+  rig.StepAt(t += 0.002);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kTransfer) << rig.outcome().message;
+}
+
+TEST(PickSequencerTest, TheJawLiftsOnlyASettledGripAndAFlickerIsNotADrop) {
+  PickSequencerConfig config = Config();
+  config.jaw_settle_time = 0.05;
+  config.jaw_loss_time = 0.02;
+  Rig rig(config);
+  double t = 0.0;
+  DriveToTheApproach(&rig, &t, GraspTool::kJaw);
+  FinishMotion(&rig);
+  rig.StepAt(t += 0.002);
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kGrip);
+  EXPECT_EQ(rig.h.Eval<plants::GripperCommand>(plants::port_names::kGripperCommand).distance_mm, 0);  // closing
+  plants::GripperState holding;
+  holding.object_detected = true;
+  holding.jaw_width_m = 0.028;
+  plants::GripperState flicker = holding;
+  flicker.object_detected = false;
+  // Detected, lost for a step (the part still slides into place), detected again: the 50 ms
+  // start over at the second report.
+  rig.h.Fix(plants::port_names::kGripperState, holding);
+  rig.StepAt(t += 0.002);
+  rig.StepAt(t += 0.03);
+  rig.h.Fix(plants::port_names::kGripperState, flicker);
+  rig.StepAt(t += 0.002);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kGrip);
+  rig.h.Fix(plants::port_names::kGripperState, holding);
+  const double again = t += 0.002;
+  rig.StepAt(again);
+  rig.StepAt(t = again + 0.04);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kGrip) << "lifted a grip held for 40 ms only";
+  rig.StepAt(t = again + 0.05);
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kLift);
+  // Lifting: a report missing for 10 ms is no drop; missing for 20 ms is.
+  JointMotionStatus moving;
+  moving.sequence = rig.h.Eval<JointMotionRequest>("motion_request").sequence;
+  moving.state = JointMotionStatus::State::kMoving;
+  moving.start_time = t;
+  moving.duration = 1.0;
+  rig.h.Fix("motion_status", moving);
+  rig.h.Fix(plants::port_names::kGripperState, flicker);
+  const double lost = t += 0.002;
+  rig.StepAt(lost);
+  rig.StepAt(t = lost + 0.01);
+  rig.h.Fix(plants::port_names::kGripperState, holding);
+  rig.StepAt(t += 0.002);
+  EXPECT_FALSE(rig.outcome().done) << rig.outcome().message;
+  rig.h.Fix(plants::port_names::kGripperState, flicker);
+  const double dropped = t += 0.002;
+  rig.StepAt(dropped);
+  rig.StepAt(t = dropped + 0.018);
+  EXPECT_FALSE(rig.outcome().done);
+  rig.StepAt(t = dropped + 0.02);
+  ASSERT_TRUE(rig.outcome().done);
+  EXPECT_EQ(rig.outcome().cause, PickCause::kDroppedInLift);
 }
 
 TEST(PickSequencerTest, EveryCauseHasAName) {
@@ -207,6 +274,12 @@ TEST(PickSequencerTest, RejectsBadConfig) {
   config = Config();
   config.jaw_force_n = 11;
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "jaw_force_n");
+  config = Config();
+  config.jaw_settle_time = -0.01;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "jaw_settle_time");
+  config = Config();
+  config.jaw_loss_time = NAN;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "jaw_loss_time");
   config = Config();
   config.max_attempts = 0;
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "max_attempts");

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "tracepick/systems/analysis/simulator.h"
+#include "tracepick/systems/motion/trajectory/path_trajectory.h"
 #include "tracepick/systems/framework/diagram_builder.h"
 #include "tracepick/systems/framework/testing/expect_throws.h"
 #include "tracepick/systems/framework/testing/port_harness.h"
@@ -227,6 +228,33 @@ TEST(TrajectoryBlockTest, AStopBrakesAFollowedPathWhereItIsAndSaysWhereItRests) 
   UpdateAt(&h, 10.2);
   EXPECT_EQ(h.Eval<JointMotionStatus>("status").state, State::kRejected);
   EXPECT_NE(h.Eval<JointMotionStatus>("status").message.find("only a followed path is braked"), std::string::npos);
+}
+
+// A guarded stop of a gentle motion (speed_scale 0.5: a quarter of the acceleration) brakes at
+// the arm's full limits, not at the gentle ones: a pad that sealed early presses on less.
+TEST(TrajectoryBlockTest, AStopOfAGentleMotionBrakesAtTheFullLimits) {
+  TrajectoryBlock block(Limits(2), Eigen::Vector2d::Zero(), 0.002);
+  PortHarness h(block);
+  std::vector<Eigen::VectorXd> path{Eigen::Vector2d::Zero()};
+  for (int k = 1; k <= 20; ++k) path.push_back(Eigen::Vector2d(0.05 * k, 0.0));
+  JointMotionRequest request = Request(1, {path.begin() + 1, path.end()});
+  request.follow_path = true;
+  request.speed_scale = 0.5;
+  h.Fix("request", request);
+  UpdateAt(&h, 0.0);
+  const double t_stop = h.Eval<JointMotionStatus>("status").duration / 2;
+  h.SetTime(t_stop);
+  const double speed = h.EvalVector("v_ref").norm();  // the path speed: a straight line in joint space
+  ASSERT_GT(speed, 0.1);
+  JointMotionRequest stop;
+  stop.sequence = 2;
+  stop.stop = true;
+  h.Fix("request", stop);
+  UpdateAt(&h, t_stop);
+  const JointMotionStatus braking = h.Eval<JointMotionStatus>("status");
+  const double full = motion::PathTrajectory(path, Limits(2)).max_path_acceleration();
+  EXPECT_NEAR(full, 4.0, 1e-9);
+  EXPECT_NEAR(braking.start_time + braking.duration - t_stop, speed / full, 1e-9);
 }
 
 // A path planned from measured joints a hair off the reference starts at the reference, at full

@@ -117,28 +117,33 @@ PathTrajectory::PathTrajectory(const std::vector<Eigen::VectorXd>& waypoints, co
 
 double PathTrajectory::duration() const {
   if (!braked()) return profile_.duration();
-  return brake_time_ + (brake_v_ > 0.0 ? brake_v_ / max_path_acceleration_ : 0.0);
+  return brake_time_ + (brake_v_ > 0.0 ? brake_v_ / brake_a_ : 0.0);
 }
 
 ProfileSample PathTrajectory::PathAt(double t) const {
   if (t < brake_time_) return profile_.Evaluate(t);
   const double tau = std::min(t, duration()) - brake_time_;
   ProfileSample s;
-  const double a = brake_v_ > 0.0 ? max_path_acceleration_ : 0.0;
+  const double a = brake_v_ > 0.0 ? brake_a_ : 0.0;
   s.position = brake_s_ + brake_v_ * tau - 0.5 * a * tau * tau;
   s.velocity = std::max(0.0, brake_v_ - a * tau);
   s.acceleration = s.velocity > 0.0 ? -a : 0.0;
   return s;
 }
 
-PathTrajectory PathTrajectory::BrakedAt(double t) const {
+PathTrajectory PathTrajectory::BrakedAt(double t, double deceleration) const {
   if (std::isnan(t)) throw std::logic_error("PathTrajectory::BrakedAt: t is NaN");
+  if (!(deceleration >= 0.0) || !std::isfinite(deceleration)) {
+    throw std::logic_error("PathTrajectory::BrakedAt: deceleration must be >= 0 and finite, got " +
+                           std::to_string(deceleration));
+  }
   PathTrajectory braked = *this;
   if (points_.cols() == 1 || t <= 0.0 || t >= duration()) return braked;
   const ProfileSample s = PathAt(t);
   braked.brake_time_ = t;
   braked.brake_s_ = s.position;
   braked.brake_v_ = std::max(0.0, s.velocity);
+  braked.brake_a_ = deceleration > 0.0 ? deceleration : max_path_acceleration_;
   return braked;
 }
 

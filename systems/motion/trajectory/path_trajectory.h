@@ -54,12 +54,14 @@ class PathTrajectory {
   /// Samples at k * dt and a last one at duration(), like JointTrajectory::Sample.
   JointTrajectory::Samples Sample(double dt) const;
 
-  /// The same motion up to time t, then braking to rest along the same path at the largest path
-  /// deceleration the limits allow (max_path_acceleration), e.g. when a sensor says the tool has
-  /// arrived early (a pad sealed before the end of its approach). It rests where it stops, short of
-  /// the last waypoint; a motion already at rest (t <= 0, or at or after duration()) is unchanged.
-  /// Throws std::logic_error for a NaN t.
-  PathTrajectory BrakedAt(double t) const;
+  /// The same motion up to time t, then braking to rest along the same path at `deceleration`
+  /// (path units per s^2; 0 = the largest the limits allow, max_path_acceleration), e.g. when a
+  /// sensor says the tool has arrived early (a pad sealed before the end of its approach). A
+  /// motion timed at scaled-down limits (a gentle approach) may brake at the unscaled limits' path
+  /// acceleration: the caller passes it. It rests where it stops, short of the last waypoint; a
+  /// motion already at rest (t <= 0, or at or after duration()) is unchanged. Throws
+  /// std::logic_error for a NaN t or a negative or non-finite deceleration.
+  PathTrajectory BrakedAt(double t, double deceleration = 0.0) const;
   bool braked() const { return std::isfinite(brake_time_); }
 
  private:
@@ -69,10 +71,11 @@ class PathTrajectory {
   TrapezoidalProfile profile_;
   double max_path_velocity_ = 0.0;
   double max_path_acceleration_ = 0.0;
-  // BrakedAt: from brake_time_ on, s decelerates from (brake_s_, brake_v_) at the path's maximum.
+  // BrakedAt: from brake_time_ on, s decelerates from (brake_s_, brake_v_) at brake_a_.
   double brake_time_ = std::numeric_limits<double>::infinity();
   double brake_s_ = 0.0;
   double brake_v_ = 0.0;
+  double brake_a_ = 0.0;
 
   // Path position, speed and acceleration at time t (0 <= t <= duration()).
   ProfileSample PathAt(double t) const;

@@ -159,6 +159,29 @@ TEST(PathTrajectoryTest, BrakingStopsOnThePathWithinTheLimits) {
   EXPECT_EQ(full.BrakedAt(0.0).duration(), full.duration());
   EXPECT_EQ(full.BrakedAt(full.duration()).Evaluate(full.duration()).position, arc.back());
   TRACEPICK_EXPECT_THROWS_MESSAGE(full.BrakedAt(std::nan("")), std::logic_error, "NaN");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(full.BrakedAt(t, -1.0), std::logic_error, "deceleration");
+}
+
+// A motion timed at 0.4 of the limits (a gentle approach) that brakes at the full limits' path
+// deceleration stops 1 / 0.4^2 = 6.25 times sooner, and still within the full limits.
+TEST(PathTrajectoryTest, AGentleMotionBrakesAtTheFullLimits) {
+  std::vector<Eigen::VectorXd> line;
+  for (int k = 0; k <= 20; ++k) line.push_back(Eigen::VectorXd::Constant(6, 0.01 * k));
+  const KinematicLimits full_limits = Ur10Limits();
+  const KinematicLimits gentle(0.4 * full_limits.max_velocity, 0.16 * full_limits.max_acceleration);
+  const PathTrajectory gentle_path(line, gentle);
+  const double full_deceleration = PathTrajectory(line, full_limits).max_path_acceleration();
+  EXPECT_NEAR(full_deceleration / gentle_path.max_path_acceleration(), 1.0 / 0.16, 1e-9);
+  const double t = 0.5 * gentle_path.duration();
+  const PathTrajectory soft = gentle_path.BrakedAt(t);
+  const PathTrajectory hard = gentle_path.BrakedAt(t, full_deceleration);
+  const double from = gentle_path.Evaluate(t).position[0];
+  const double soft_distance = soft.Evaluate(soft.duration()).position[0] - from;
+  const double hard_distance = hard.Evaluate(hard.duration()).position[0] - from;
+  EXPECT_GT(soft_distance, 0.0);
+  EXPECT_NEAR(hard_distance / soft_distance, 0.16, 1e-6);
+  EXPECT_NEAR((hard.duration() - t) / (soft.duration() - t), 0.16, 1e-9);
+  ExpectWithinLimits(hard, full_limits);
 }
 
 TEST(PathTrajectoryTest, RejectsBadInput) {

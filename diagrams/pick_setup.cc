@@ -1,5 +1,7 @@
 #include "tracepick/diagrams/pick_setup.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
@@ -50,6 +52,7 @@ PickDiagramSetup MakePickDiagramSetup(const PickSimulationConfig& config, const 
   setup.motion = motion;
   setup.planner = config.planner;
   setup.planner.pad_pressure_difference = cell.gripper.max_pressure_difference;
+  if (std::isnan(setup.planner.floor_z)) setup.planner.floor_z = (cell.bin.X_RB * Eigen::Vector3d::Zero()).z();
   setup.sequencer = config.sequencer;
   setup.sequencer.period = control_period;
   setup.sequencer.ready_q = ready.q;

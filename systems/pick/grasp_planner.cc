@@ -60,6 +60,8 @@ void GraspPlannerConfig::Validate() const {
   RequirePositive("max_roi_distance", max_roi_distance);
   RequirePositive("max_roi_height_step", max_roi_height_step);
   RequireNonNegative("max_roi_surface_distance", max_roi_surface_distance);
+  RequireNonNegative("floor_clearance", floor_clearance);
+  if (std::isinf(floor_z)) throw std::invalid_argument("GraspPlannerConfig: floor_z must be finite or NaN (unknown)");
   surface_region.Validate();
   RequireNonNegative("min_pad_holding_force", min_pad_holding_force);
   RequirePositive("pad_pressure_difference", pad_pressure_difference);
@@ -214,9 +216,12 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
       roi_region.emplace(frame->depth, near->u, near->v, region);
     }
   }
-  // Why a surface point (at pixel u, v) is not on the touched part (too far, or a step to
-  // another surface), or "".
+  // Why a surface point (at pixel u, v) is not on the touched part (on the bin floor, too far,
+  // or a step to another surface), or "".
   const auto off_roi = [&](const Eigen::Vector3d& p_RS, double u, double v) -> std::string {
+    if (p_RS.z() < config_.floor_z + config_.floor_clearance) {
+      return "on the bin floor (" + Mm(p_RS.z() - config_.floor_z) + " above it): not on a part";
+    }
     if (!roi_point) return "";
     const double distance = (p_RS - *roi_point).norm();
     if (distance > config_.max_roi_distance &&

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -140,6 +141,11 @@ struct GraspPlannerConfig {
   /// ... or whose surface point lies more than this (m) deeper or higher than the touched point
   /// (along R's z): a step down to the floor or up onto a neighbour.
   double max_roi_height_step{0.02};
+  /// The bin floor's height in R (m; the pick diagram's builder sets it from the cell), NaN =
+  /// unknown. A candidate whose surface point lies less than floor_clearance above it is on the
+  /// floor beside a part, not on one (a network's peak next to a 4 mm plate can be), and refused.
+  double floor_z{NAN};
+  double floor_clearance{0.002};
   /// Check the tool against the parts the depth image shows (DepthClearanceChecker) at the
   /// pre-grasp pose and along the approach: the motion planner knows only the table and the bin.
   bool check_scene_clearance{true};

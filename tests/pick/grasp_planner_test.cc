@@ -203,6 +203,29 @@ TEST(GraspPlannerTest, AcceptsAFarCandidateOnTheTouchedSurfaceOnly) {
             GraspPlans::Status::kNoFeasible);
 }
 
+// With the floor's height known, a candidate on it (beside the box) is refused, the box top is not.
+TEST(GraspPlannerTest, RefusesACandidateOnTheBinFloor) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame());
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  config.floor_z = 0.0;  // the table of BoxFrame
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d floor = PixelOf(*frame, {0.6, 0.36, 0.0});
+  candidates.suction.push_back({true, floor.x(), floor.y(), 0.9});
+  const GraspPlans refused = planner.Plan(candidates, frame, Home());
+  EXPECT_EQ(refused.status, GraspPlans::Status::kNoFeasible);
+  ASSERT_EQ(refused.rejected.size(), 1u);
+  EXPECT_NE(refused.rejected.front().find("on the bin floor"), std::string::npos) << refused.rejected.front();
+  const Eigen::Vector2d top = PixelOf(*frame, {0.6, 0.3, 0.03});
+  candidates.suction.push_back({true, top.x(), top.y(), 0.8});
+  const GraspPlans taken = planner.Plan(candidates, frame, Home());
+  ASSERT_TRUE(taken.ok()) << taken.message;
+  EXPECT_EQ(taken.plans.front().candidate, 1);
+  // Unknown (NaN, the default), the floor is a surface like any other.
+  EXPECT_TRUE(std::isnan(GraspPlannerConfig{}.floor_z));
+}
+
 TEST(GraspPlannerTest, ReportsDroppedFramesMissingCandidatesAndUnreachableOnes) {
   const GraspPlanner planner(DefaultCellPlanner());
   auto dropped = std::make_shared<plants::CameraFrame>(BoxFrame());
@@ -238,6 +261,9 @@ TEST(GraspPlannerTest, RejectsBadConfig) {
   config.max_roi_surface_distance = -0.01;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
                                   "max_roi_surface_distance");
+  config = GraspPlannerConfig{};
+  config.floor_z = INFINITY;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "floor_z");
   config = GraspPlannerConfig{};
   config.surface_region.max_step = 0.0f;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "max_step");

@@ -46,8 +46,10 @@ constexpr int kCommand = kAttachFrames + 18;       // the held gripper command (
 constexpr int kJawLock = kCommand + 8;             // per finger, the self-locking drive's position
 constexpr int kPartsBegin = kJawLock + 2;
 constexpr int kPartStride = 20;  // position 3, rotation 9 (row-major), v 3, w 3, activation state and timer
-// Cap of each attachment point's impulse, x holding force x dt (see CheckBreak).
+// Cap of the centre attachment point's impulse, x holding force x dt (see CheckBreak).
 constexpr double kAttachmentImpulseFactor = 10.0;
+// How far (m) the pad's lip may lift off the part before the seal opens (see CheckBreak).
+constexpr double kPeelLipLift = 0.0005;
 // Friction coefficient of the pad's rubber lip on a part (for the seal's shear limit).
 constexpr double kPadFriction = 1.0;
 
@@ -182,6 +184,7 @@ struct CellWorld::Impl {
   void PhysicsStep();
   void TryAttach();
   void Attach(int index, const btVector3& pivot_W);
+  void SetAttachmentCaps();
   void AddAttachment(int index);
   void Detach();
   void CheckBreak();
@@ -429,7 +432,7 @@ void CellWorld::Impl::ControlUpdate() {
     TryAttach();
   } else {
     holding_force = HoldingForce();
-    for (auto& c : attachment) c->setMaxAppliedImpulse(kAttachmentImpulseFactor * holding_force * dt);
+    SetAttachmentCaps();
   }
   sealed = attached >= 0;
   vacuum_level = sealed ? gripper_command.module_strength / 255.0 : 0.0;
@@ -521,9 +524,9 @@ void CellWorld::Impl::AddAttachment(int index) {
   body->activate(true);
   for (int k = 0; k < 3; ++k) {
     attachment.push_back(std::make_unique<btMultiBodyPoint2Point>(arm.body.get(), pad_link, body, pivots_A[k], pivots_B[k]));
-    attachment.back()->setMaxAppliedImpulse(kAttachmentImpulseFactor * holding_force * config.time_step);
     world->addMultiBodyConstraint(attachment.back().get());
   }
+  SetAttachmentCaps();
   // The pad and the part it holds no longer collide (the seal, not contact, carries the load).
   body->setIgnoreCollisionCheck(mb().getLink(pad_link).m_collider, true);
   attached = index;
@@ -538,35 +541,47 @@ void CellWorld::Impl::Detach() {
   holding_force = 0.0;
 }
 
+// The centre point carries the load (capped well above the holding force, so the solver reports
+// the load instead of silently limiting it); the two points on the rim, a pad radius out along the
+// pad's x and y, carry the moment, and only up to the peel limit F r: a larger moment turns the
+// part on the lip (a pad, a bellows most of all, does not clamp like a vice). A part pressed flat
+// onto the floor off the pad's centre then lets the floor take the moment, as it does in reality;
+// three rigid points let the solver load them with any share of it (the contact problem is
+// statically indeterminate) and peeled pressed parts that no real pad would lose.
+void CellWorld::Impl::SetAttachmentCaps() {
+  const double dt = config.time_step;
+  for (std::size_t k = 0; k < attachment.size(); ++k) {
+    attachment[k]->setMaxAppliedImpulse((k == 0 ? kAttachmentImpulseFactor : 1.0) * holding_force * dt);
+  }
+}
+
 // The seal breaks when the load it carried in the last step exceeds what the vacuum holds. With
 // F the holding force, T the tension along the pad axis (pulling the part off the pad; negative
-// when the arm presses the part onto something), C = max(0, -T) the compression, r the pad radius:
+// when the arm presses the part onto something), C = max(0, -T) the compression:
 //   pull-off  T > F;
-//   peeling   the moment about the pad centre, across the axis, > (F + C) r (the vacuum and the
-//             compression act at the centre, the rim is the fulcrum);
+//   peeling   the lip lifts more than kPeelLipLift off the part: the rim points (capped at F,
+//             SetAttachmentCaps) let a moment beyond the peel limit F r turn the part on the lip;
 //   sliding   the force across the axis > mu (F + C), mu = kPadFriction (rubber lip).
-// The points' impulses are capped well above these loads, so the solver reports the load instead
-// of silently limiting it. Compression never breaks the seal: a pad pressed onto a part holds.
+// Compression never breaks the seal: a pad pressed onto a part holds.
 void CellWorld::Impl::CheckBreak() {
   if (attached < 0) return;
   const btTransform X_WK = ToBt(arm.CalcBulletLinkPose(pad_link));
+  const btTransform& X_WP = parts[attached].body->getWorldTransform();
   const btVector3 axis = ToBt(Eigen::Vector3d(arm.CalcLinkPose("tcp_s").linear().col(2)));  // out of the pad
-  btVector3 force(0, 0, 0), moment(0, 0, 0);
-  const btVector3 centre = X_WK * pivots_A[0];
+  btVector3 force(0, 0, 0);
+  btVector3 gap[3];  // where each point of the part is relative to its point on the pad
   for (int k = 0; k < 3; ++k) {
     btMultiBodyPoint2Point& c = *attachment[k];
     // The impulse the constraint applies to hold the part (positive along -axis when it hangs).
-    const btVector3 f = btVector3(c.getAppliedImpulse(0), c.getAppliedImpulse(1), c.getAppliedImpulse(2)) / config.time_step;
-    force += f;
-    moment += (X_WK * pivots_A[k] - centre).cross(f);
+    force += btVector3(c.getAppliedImpulse(0), c.getAppliedImpulse(1), c.getAppliedImpulse(2)) / config.time_step;
+    gap[k] = X_WP * pivots_B[k] - X_WK * pivots_A[k];
   }
-  const double r = plants::PadDiameter(gripper_command.pad) / 2.0;
   const double tension = -force.dot(axis);
   const double compression = std::max(0.0, -tension);
   const double shear = (force + tension * axis).length();
-  const double tilt = (moment - moment.dot(axis) * axis).length();
-  if (tension > holding_force || tilt > (holding_force + compression) * r ||
-      shear > kPadFriction * (holding_force + compression)) {
+  // The part turned on the pad: the rim points moved along the axis relative to the centre.
+  const double lip_lift = std::max(std::abs((gap[1] - gap[0]).dot(axis)), std::abs((gap[2] - gap[0]).dot(axis)));
+  if (tension > holding_force || lip_lift > kPeelLipLift || shear > kPadFriction * (holding_force + compression)) {
     Detach();
   }
 }

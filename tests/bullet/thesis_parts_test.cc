@@ -58,8 +58,10 @@ double SurfaceZ(const CellWorld& world, const Eigen::Vector2d& xy, double diamet
   return r.sealed ? r.contact_point_W.z() : top;
 }
 
-// The pad 0.5 mm above the part's surface at kSpot + offset; vacuum on; lift 0.15 m.
-double VacuumLift(CellWorld* world, const Eigen::Vector2d& offset, PadSize pad, plants::GripperState* seen) {
+// The pad 0.5 mm above the part's surface at kSpot + offset; vacuum on; then, sealed, pressed
+// `press` metres on (the arm overshooting a seal); lift 0.15 m.
+double VacuumLift(CellWorld* world, const Eigen::Vector2d& offset, PadSize pad, plants::GripperState* seen,
+                  double press = 0.0) {
   const double z0 = world->CalcPartPose(0).translation().z();
   const Eigen::Vector2d xy = kSpot + offset;
   const Eigen::Vector3d p(xy.x(), xy.y(), SurfaceZ(*world, xy, plants::PadDiameter(pad)) + 0.0005);
@@ -74,6 +76,7 @@ double VacuumLift(CellWorld* world, const Eigen::Vector2d& offset, PadSize pad, 
   world->SetGripperCommand(on);
   Wait(world, 0.1);
   *seen = world->gripper_state();
+  if (press > 0.0) MoveTo(world, SolveIk(*world, "tcp_s", ToolDown(p - Eigen::Vector3d(0, 0, press))), 0.1, 0.1);
   MoveTo(world, SolveIk(*world, "tcp_s", ToolDown(p + Eigen::Vector3d(0, 0, 0.15))), 1.0, 0.3);
   return world->CalcPartPose(0).translation().z() - z0;
 }
@@ -147,6 +150,20 @@ TEST(ThesisPartsTest, APadFarFromTheCentreOfMassPeelsOff) {
   EXPECT_TRUE(seen.sealed);  // it sealed on the flat face
   EXPECT_LT(rise, 0.01);     // and peeled off when the load came on
   EXPECT_FALSE(world->gripper_state().part_attached);
+}
+
+// A sealed pad pressed on by the arm, off the centre of a part lying flat: the floor carries the
+// moment of the press, not the seal, and the part lifts (its weight, 0.7 N at 30 mm, is within
+// the 10 mm pad's peel limit, 0.03 N m). Three rigid attachment points took an arbitrary share of
+// that moment and peeled such parts (housings in 100 pick trials: 10/14 -> 13/14 with the fix).
+TEST(ThesisPartsTest, APadPressedOnAFlatPartOffItsCentreStillLiftsIt) {
+  auto world = OnTable("housing", HousingTopUp());
+  plants::GripperState seen;
+  const double rise = VacuumLift(world.get(), {0.03, 0.0}, PadSize::kMedium, &seen, 0.002);
+  EXPECT_TRUE(seen.sealed);
+  EXPECT_TRUE(world->gripper_state().part_attached);
+  // Held as sealed, level: not peeled and sealed again askew (a rise short of the lift's 0.15 m).
+  EXPECT_NEAR(rise, 0.15, 0.003);
 }
 
 // Jaw around the part at tcp height z, 10 N, then lift 0.15 m.

@@ -90,6 +90,8 @@ void GraspPlannerConfig::Validate() const {
     throw std::invalid_argument("GraspPlannerConfig: rim_max_misses must be in [0, rim_samples)");
   }
   RequireNonNegative("jaw_clearance", jaw_clearance);
+  RequireNonNegative("jaw_angle_step", jaw_angle_step);
+  RequireNonNegative("jaw_angle_gain", jaw_angle_gain);
   RequireNonNegative("jaw_min_clearance", jaw_min_clearance);
   RequirePositive("jaw_max_opening", jaw_max_opening);
   RequirePositive("jaw_max_grip_depth", jaw_max_grip_depth);
@@ -123,6 +125,9 @@ GraspPlanner::GraspPlanner(std::shared_ptr<const PickMotionPlanner> motion, Gras
     : motion_(std::move(motion)), config_(std::move(config)) {
   if (!motion_) throw std::invalid_argument("GraspPlanner: the motion planner is null");
   config_.Validate();
+  // Both frames are fixed on the gripper body: any configuration gives the same offset.
+  const motion::Vector6d q0 = motion::Vector6d::Zero();
+  X_TS_ = motion_->CalcFramePose("tcp", q0).inverse() * motion_->CalcFramePose("tcp_s", q0);
   if (config_.check_scene_clearance) {
     scene_ = std::make_shared<const DepthClearanceChecker>(motion_->model(), config_.scene_clearance);
   }
@@ -378,22 +383,76 @@ std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate&
   GraspPoseSolverConfig pose = config_.pose;
   pose.tool = GraspTool::kJaw;
   pose.pre_grasp_offset = config_.pre_grasp_distance;
-  const GraspPoseResult solved = GraspPoseSolver(pose).Solve(c.u, c.v, frame.depth, frame.intrinsics, frame.X_RC, c.theta);
-  if (!solved.ok()) {
-    *why = solved.reason();
-    return std::nullopt;
+  const GraspPoseSolver solver(pose);
+  // The closing directions tried: the proposed one, then every jaw_angle_step up to a quarter turn
+  // either way, nearest first; each with the part's width across it, measured in the depth image
+  // where both edges lie within the jaw's reach (else the proposer's width, in image pixels).
+  struct Section {
+    double theta;
+    GraspPoseResult solved;
+    std::optional<double> measured;
+    double width;
+  };
+  std::vector<Section> sections;
+  std::vector<double> turns{0.0};
+  for (double turn = config_.jaw_angle_step; config_.jaw_angle_step > 0.0 && turn <= M_PI / 2 + 1e-9;
+       turn += config_.jaw_angle_step) {
+    turns.push_back(turn);
+    if (turn < M_PI / 2 - 1e-9) turns.push_back(-turn);  // a quarter turn either way is one angle
   }
-  // Width in metres at the surface's depth (the width channel is in image pixels).
-  const double width = c.width_px * solved.depth / frame.intrinsics.fx();
-  if (width > config_.jaw_max_opening - config_.jaw_min_clearance) {
-    *why = "part " + Mm(width) + " wide: too wide for the jaw (" + Mm(config_.jaw_max_opening) + " opening)";
-    return std::nullopt;
+  for (const double turn : turns) {
+    const GraspPoseResult solved = solver.Solve(c.u, c.v, frame.depth, frame.intrinsics, frame.X_RC, c.theta + turn);
+    if (!solved.ok()) {
+      if (turn == 0.0) {
+        *why = solved.reason();
+        return std::nullopt;
+      }
+      continue;
+    }
+    const std::optional<double> measured = MeasureJawWidth(solved, frame);
+    if (turn != 0.0 && !measured) continue;  // only a measured section competes with the proposed one
+    sections.push_back({c.theta + turn, solved, measured,
+                        measured ? *measured : c.width_px * solved.depth / frame.intrinsics.fx()});
   }
-  const double opening = std::min(config_.jaw_max_opening, width + 2.0 * config_.jaw_clearance);
-  // Grip depth: the fingers go down beside the part as far as the depth image shows free space
-  // at their landing spots (a hole counts as free), at most jaw_max_grip_depth.
+  // Narrowest first, in steps of jaw_angle_gain (within a step, the nearest to the proposed angle):
+  // a proposed angle off a lying cylinder's cross-section (the grasp network's often is) crosses
+  // it obliquely, wider than it is, and the fingers land on it; where the part is as wide every
+  // way (a motor standing), another angle may leave the fingers room between the neighbours.
+  const auto step = [&](const Section& s) {
+    return config_.jaw_angle_gain > 0.0 ? std::floor(s.width / config_.jaw_angle_gain) : s.width;
+  };
+  std::stable_sort(sections.begin(), sections.end(),
+                   [&](const Section& a, const Section& b) { return step(a) < step(b); });
+  std::string first_why;
+  for (const Section& section : sections) {
+    std::string failed;
+    if (section.width > config_.jaw_max_opening - config_.jaw_min_clearance) {
+      failed = "part " + Mm(section.width) + " wide" + (section.measured ? " (measured)" : "") +
+               ": too wide for the jaw (" + Mm(config_.jaw_max_opening) + " opening)";
+    } else {
+      // The jaw opens fully where the scene leaves room (the most clearance for a part the camera
+      // sees a little too narrow: its edges fall off into invalid depth), else just wide enough.
+      const double narrow = std::min(config_.jaw_max_opening, section.width + 2.0 * config_.jaw_clearance);
+      std::vector<double> openings{config_.jaw_max_opening};
+      if (narrow < config_.jaw_max_opening) openings.push_back(narrow);
+      for (const double opening : openings) {
+        if (auto plan = PlanJawOpening(c, index, section.solved, section.theta, opening, frame, q, &failed)) return plan;
+      }
+    }
+    if (first_why.empty()) first_why = failed;
+  }
+  *why = first_why;
+  return std::nullopt;
+}
+
+std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCandidate& c, int index,
+                                                      const GraspPoseResult& solved, double theta, double opening,
+                                                      const plants::CameraFrame& frame, const motion::Vector6d& q,
+                                                      std::string* why) const {
   const Eigen::Vector3d closing = solved.X_RT.linear().col(0);
   const Eigen::Vector3d n = solved.normal_R;
+  // Grip depth: the fingers go down beside the part as far as the depth image shows free space
+  // at their landing spots (a hole counts as free), at most jaw_max_grip_depth.
   double grip_depth = config_.jaw_max_grip_depth;
   for (const double side : {-1.0, 1.0}) {
     const Eigen::Vector3d spot = solved.p_RT + side * (0.5 * opening + 0.005) * closing;
@@ -408,8 +467,24 @@ std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate&
     const double room = -(below - solved.p_RT).dot(n) - config_.jaw_floor_clearance;
     grip_depth = std::min(grip_depth, room);
   }
+  // The solver's x axis is the closing direction; the fingers of the UR10 model close along the
+  // tcp frame's y axis: turn the target by -90 deg about z. The grip goes no deeper than leaves the
+  // vacuum pad beside the fingers (its lip reaches lower than their tips) clear of what the depth
+  // image shows under it: the floor beside a low part.
+  const Eigen::Isometry3d X_tcp0 = solved.X_RT * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d pad_tip = (X_tcp0 * X_TS_).translation();
+  const perception::PixelProjection pad_pixel = perception::RobotPointToPixel(pad_tip, frame.X_RC, frame.intrinsics);
+  if (pad_pixel.ok()) {
+    const int u = static_cast<int>(std::lround(pad_pixel.uv.x())), v = static_cast<int>(std::lround(pad_pixel.uv.y()));
+    const float d = frame.depth.Contains(u, v) ? frame.depth.MedianDepth(u, v, 2) : 0.0f;
+    if (d > 0.0f && std::isfinite(d)) {
+      const Eigen::Vector3d below = perception::PixelToRobotPoint(pad_pixel.uv.x(), pad_pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
+      grip_depth = std::min(grip_depth, (pad_tip - below).dot(n) - config_.jaw_floor_clearance);
+    }
+  }
   if (grip_depth < config_.jaw_min_grip_depth) {
-    *why = "no room for the fingers beside the part (" + Mm(std::max(grip_depth, 0.0)) + " deep)";
+    *why = "no room for the fingers beside the part, or for the pad beside them (" + Mm(std::max(grip_depth, 0.0)) +
+           " deep)";
     return std::nullopt;
   }
   GraspPlan plan;
@@ -417,19 +492,51 @@ std::optional<GraspPlan> GraspPlanner::PlanJaw(const perception::GraspCandidate&
   plan.candidate = index;
   plan.u = c.u;
   plan.v = c.v;
-  plan.theta = c.theta;
+  plan.theta = theta;
   plan.quality = c.quality;
   plan.p_RS = solved.p_RT;
   plan.normal_R = n;
   plan.jaw_opening_m = std::max(opening, 0.005);
   plan.grip_depth_m = grip_depth;
-  // The solver's x axis is the closing direction; the fingers of the UR10 model close along the
-  // tcp frame's y axis: turn the target by -90 deg about z.
-  const Eigen::Isometry3d X_tcp = solved.X_RT * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
-  plan.X_RT = MovedAlongZ(X_tcp, grip_depth);
-  plan.X_RT_pre = MovedAlongZ(X_tcp, -config_.pre_grasp_distance);
+  plan.X_RT = MovedAlongZ(X_tcp0, grip_depth);
+  plan.X_RT_pre = MovedAlongZ(X_tcp0, -config_.pre_grasp_distance);
   if (!FinishPlan(q, /*free_yaw=*/false, frame, &plan, why)) return std::nullopt;
   return plan;
+}
+
+std::optional<double> GraspPlanner::MeasureJawWidth(const GraspPoseResult& solved, const plants::CameraFrame& frame) const {
+  // Walk out from the surface point along the closing direction, both ways, in 1 mm steps: the
+  // part ends where the depth image shows nothing higher than jaw_max_grip_depth below the point
+  // (the fingers pass below that) or no depth at all (sensors lose the depth at edges). A cylinder
+  // lying across the jaw so measures its diameter, where the fingers must pass, not the top's
+  // flat strip.
+  const Eigen::Vector3d closing = solved.X_RT.linear().col(0);
+  const double reach = 0.5 * config_.jaw_max_opening + 0.005;
+  constexpr double kStep = 0.001;
+  double width = 0.0;
+  for (const double side : {-1.0, 1.0}) {
+    double extent = -1.0;
+    for (double s = kStep; s <= reach + 1e-9; s += kStep) {
+      const Eigen::Vector3d p = solved.p_RT + side * s * closing;
+      const perception::PixelProjection pixel = perception::RobotPointToPixel(p, frame.X_RC, frame.intrinsics);
+      if (!pixel.ok()) break;
+      const int u = static_cast<int>(std::lround(pixel.uv.x())), v = static_cast<int>(std::lround(pixel.uv.y()));
+      if (!frame.depth.Contains(u, v)) break;
+      const float d = frame.depth.MedianDepth(u, v, 1);
+      if (!(d > 0.0f) || !std::isfinite(d)) {
+        extent = s;  // unknown: the part may reach this far
+        break;
+      }
+      const Eigen::Vector3d seen = perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
+      if ((seen - solved.p_RT).dot(solved.normal_R) < -config_.jaw_max_grip_depth) {
+        extent = s - kStep;
+        break;
+      }
+    }
+    if (extent < 0.0) return std::nullopt;  // no edge within reach (or the image ends)
+    width += extent;
+  }
+  return width;
 }
 
 int GraspPlanner::CountRimMisses(const GraspPoseResult& solved, double radius, const plants::CameraFrame& frame) const {

@@ -125,6 +125,11 @@ struct GraspPlannerConfig {
   double jaw_clearance{0.006};
   double jaw_min_clearance{0.002};
   double jaw_max_opening{0.04};
+  /// Jaw: the closing direction is also tried every jaw_angle_step (rad) up to a quarter turn
+  /// from the proposed one, and taken where the depth image shows the part at least
+  /// jaw_angle_gain (m) narrower across the jaw. 0 = the proposed angle only.
+  double jaw_angle_step{M_PI / 12};
+  double jaw_angle_gain{0.002};
   /// Jaw: deepest grip below the surface point (m), and the gap kept above what the depth image
   /// shows beside the part (where the fingers land), m.
   double jaw_max_grip_depth{0.02};
@@ -198,6 +203,10 @@ class GraspPlanner final : public systems::LeafSystem {
                                        std::string* why) const;
   std::optional<GraspPlan> PlanJaw(const perception::GraspCandidate& c, int index, const plants::CameraFrame& frame,
                                    const motion::Vector6d& q, std::string* why) const;
+  /// PlanJaw's plan for one jaw opening (m).
+  std::optional<GraspPlan> PlanJawOpening(const perception::GraspCandidate& c, int index, const GraspPoseResult& solved,
+                                          double theta, double opening, const plants::CameraFrame& frame,
+                                          const motion::Vector6d& q, std::string* why) const;
   bool FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame, GraspPlan* plan,
                   std::string* why) const;
   /// The tool's clearance from the seen scene on the way from q (the arm now) to q_pre, there,
@@ -205,10 +214,14 @@ class GraspPlanner final : public systems::LeafSystem {
   bool SceneClear(const GraspPlan& plan, const motion::Vector6d& q, const plants::CameraFrame& frame,
                   double unchecked, std::string* why) const;
   int CountRimMisses(const GraspPoseResult& solved, double radius, const plants::CameraFrame& frame) const;
+  /// The part's width (m) across the jaw at a solved jaw pose, from the depth image; nullopt when
+  /// an edge lies beyond the jaw's reach or the image.
+  std::optional<double> MeasureJawWidth(const GraspPoseResult& solved, const plants::CameraFrame& frame) const;
 
   std::shared_ptr<const PickMotionPlanner> motion_;
   GraspPlannerConfig config_;
   std::shared_ptr<const DepthClearanceChecker> scene_;  ///< null when check_scene_clearance is off
+  Eigen::Isometry3d X_TS_{Eigen::Isometry3d::Identity()};  ///< the pad's tip tcp_s in the jaw's tcp
 };
 
 }  // namespace tracepick::pick

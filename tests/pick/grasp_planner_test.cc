@@ -89,9 +89,13 @@ TEST(GraspPlannerTest, PlansAJawPickAcrossTheBox) {
   ASSERT_TRUE(plans.ok()) << plans.message;
   const GraspPlan& plan = plans.plans.front();
   EXPECT_EQ(plan.tool, GraspTool::kJaw);
-  EXPECT_NEAR(plan.jaw_opening_m, 0.02 + 2 * config.jaw_clearance, 0.002);
-  // Fingers go down beside the box (30 mm tall): the full grip depth.
-  EXPECT_NEAR(plan.grip_depth_m, config.jaw_max_grip_depth, 1e-9);
+  // Fully open: nothing beside the box.
+  EXPECT_NEAR(plan.jaw_opening_m, config.jaw_max_opening, 1e-12);
+  // Fingers go down beside the box (30 mm tall) as far as the vacuum pad beside them, its lip
+  // 10 mm below their tips, stays jaw_floor_clearance above the table: 17 of the 20 mm.
+  EXPECT_NEAR(plan.grip_depth_m, 0.03 - 0.01 - config.jaw_floor_clearance, 1e-3);
+  const Eigen::Isometry3d X_RS = DefaultCellPlanner()->CalcFramePose("tcp_s", plan.approach.back());
+  EXPECT_NEAR(X_RS.translation().z(), config.jaw_floor_clearance, 1e-3);
   // The fingers close along the tcp's y axis: that must be R's y (either sign).
   EXPECT_GT(std::abs(plan.X_RT.linear().col(1).y()), 0.99) << plan.X_RT.linear();
 }
@@ -163,6 +167,58 @@ TEST(GraspPlannerTest, RanksACandidateTheLargePadFitsFirst) {
   EXPECT_NEAR(plans.plans[0].score, 0.7, 1e-9);
   EXPECT_EQ(plans.plans[1].pad, plants::PadSize::kMedium);
   EXPECT_NEAR(plans.plans[1].score, 0.9 * config.pad_weight_medium, 1e-9);
+}
+
+// A 28 mm cylinder 35 mm long (the motor's body) lying on the table at (0.6, 0.3), its axis
+// along R's y: exact depth from the camera 0.45 m above its top.
+plants::CameraFrame CylinderFrame() {
+  constexpr double r = 0.014;
+  plants::CameraFrame frame;
+  frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
+  frame.X_RC = LookingDown(Eigen::Vector3d(0.6, 0.3, 2 * r + 0.45));
+  frame.depth = perception::DepthImage(frame.intrinsics.width(), frame.intrinsics.height());
+  for (int v = 0; v < frame.depth.height(); ++v) {
+    for (int u = 0; u < frame.depth.width(); ++u) {
+      const Eigen::Vector3d ray = frame.X_RC.linear() * frame.intrinsics.RayAtUnitDepth(u, v);  // z_C = 1
+      const Eigen::Vector3d o = frame.X_RC.translation();
+      double s = (0.0 - o.z()) / ray.z();  // the table
+      // (x - 0.6)^2 + (z - r)^2 = r^2 along o + s ray: the nearer root, within the length.
+      const double dx = o.x() - 0.6, dz = o.z() - r;
+      const double a = ray.x() * ray.x() + ray.z() * ray.z(), b = 2 * (dx * ray.x() + dz * ray.z());
+      const double c = dx * dx + dz * dz - r * r, disc = b * b - 4 * a * c;
+      if (disc >= 0.0) {
+        const double hit = (-b - std::sqrt(disc)) / (2 * a);
+        if (std::abs(o.y() + hit * ray.y() - 0.3) < 0.0175) s = hit;
+      }
+      frame.depth.set(u, v, static_cast<float>(s));
+    }
+  }
+  return frame;
+}
+
+// Proposed across the cylinder at 45 deg (39.6 mm: the fingers land on it) and with a wrong
+// width: the planner turns the jaw across the axis, where the depth image shows it 28 mm wide,
+// and opens it fully. Without the angle search the same candidate is refused.
+TEST(GraspPlannerTest, TurnsTheJawAcrossALyingCylinderAndMeasuresItsWidth) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(CylinderFrame());
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kJawOnly;
+  const Eigen::Vector3d top(0.6, 0.3, 0.028);
+  const Eigen::Vector2d uv = PixelOf(*frame, top);
+  const Eigen::Vector2d along = PixelOf(*frame, top + 0.01 * Eigen::Vector3d(M_SQRT1_2, M_SQRT1_2, 0.0)) - uv;
+  perception::GraspCandidates candidates;
+  candidates.grasp.push_back({true, uv.x(), uv.y(), std::atan2(along.y(), along.x()), 10.0, 0.9});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  const Eigen::Vector3d closing = plan.X_RT.linear().col(1);  // the fingers close along tcp's y
+  // Within an angle step of the cross-section (a 15 deg chord, 29 mm, counts as narrow as 28 mm).
+  EXPECT_LT(std::abs(closing.y()), std::sin(config.jaw_angle_step + 1e-6)) << closing.transpose();
+  EXPECT_NEAR(plan.jaw_opening_m, config.jaw_max_opening, 1e-12);
+  EXPECT_GT(plan.grip_depth_m, 0.01);
+  config.jaw_angle_step = 0.0;
+  const GraspPlans fixed = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  EXPECT_EQ(fixed.status, GraspPlans::Status::kNoFeasible) << "the oblique jaw was planned";
 }
 
 // The operator touched one end of a 120 x 40 mm box top; the candidate lies 60 mm off, at its
@@ -261,6 +317,9 @@ TEST(GraspPlannerTest, RejectsBadConfig) {
   config.max_roi_surface_distance = -0.01;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
                                   "max_roi_surface_distance");
+  config = GraspPlannerConfig{};
+  config.jaw_angle_step = -0.1;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "jaw_angle_step");
   config = GraspPlannerConfig{};
   config.floor_z = INFINITY;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "floor_z");

@@ -267,7 +267,7 @@ std::vector<SuctionCandidate> ProposeSuction(const Frame& frame, const Segment& 
       }
     }
   }
-  auto near_edge = [&](int uc, int vc) {
+  auto near_edge = [&](int uc, int vc, int margin) {
     for (int v = std::max(v0, vc - margin); v <= std::min(v1, vc + margin); ++v) {
       for (int u = std::max(u0, uc - margin); u <= std::min(u1, uc + margin); ++u) {
         if ((u - uc) * (u - uc) + (v - vc) * (v - vc) <= margin * margin && edge[(v - v0) * w + (u - u0)]) return true;
@@ -279,50 +279,58 @@ std::vector<SuctionCandidate> ProposeSuction(const Frame& frame, const Segment& 
   std::vector<SuctionCandidate> scored;
   const Eigen::Vector2d roi_lateral = frame.Lateral(roi.x(), roi.y(), z_roi);
   const int stride = config.suction_stride_px;
-  for (int dv = -(reach / stride) * stride; dv <= reach; dv += stride) {
-    for (int du = -(reach / stride) * stride; du <= reach; du += stride) {
-      if (du * du + dv * dv > radius_px * radius_px) continue;
-      const int uc = ur + du;
-      const int vc = vr + dv;
-      // Only the surface the pen touched: not the floor or a neighbour next to the part.
-      if (!segment.Contains(uc, vc) || near_edge(uc, vc)) continue;
-      // Plane fit (PCA) of the pad disc's points, relative to the centre point for precision.
-      const Eigen::Vector3d pc = frame.Point(uc, vc);
-      const double pad_px = config.pad_radius * frame.f / pc.z();
-      const int pad_reach = static_cast<int>(std::floor(pad_px));
-      int total = 0;
-      int valid = 0;
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      Eigen::Matrix3d sum2 = Eigen::Matrix3d::Zero();
-      // A plane needs no every pixel: sample the disc on a grid of ~12 per diameter (>= 100 points).
-      const int step = std::max(1, pad_reach / 6);
-      const int start = (pad_reach / step) * step;
-      for (int v = vc - start; v <= vc + pad_reach; v += step) {
-        for (int u = uc - start; u <= uc + pad_reach; u += step) {
-          if ((u - uc) * (u - uc) + (v - vc) * (v - vc) > pad_px * pad_px) continue;
-          ++total;  // off-image pixels count as holes: the pad may hang over what the camera missed
-          if (!frame.Valid(u, v)) continue;
-          ++valid;
-          const Eigen::Vector3d p = frame.Point(u, v) - pc;
-          sum += p;
-          sum2.noalias() += p * p.transpose();
+  // The pad's disc at grid pixels of the search disc, at least edge_margin (m) from any edge.
+  const auto score = [&](double pad_radius, double edge_margin) {
+    const int pad_margin = static_cast<int>(std::ceil(edge_margin * frame.f / z_roi));
+    for (int dv = -(reach / stride) * stride; dv <= reach; dv += stride) {
+      for (int du = -(reach / stride) * stride; du <= reach; du += stride) {
+        if (du * du + dv * dv > radius_px * radius_px) continue;
+        const int uc = ur + du;
+        const int vc = vr + dv;
+        // Only the surface the pen touched: not the floor or a neighbour next to the part.
+        if (!segment.Contains(uc, vc) || near_edge(uc, vc, pad_margin)) continue;
+        // Plane fit (PCA) of the pad disc's points, relative to the centre point for precision.
+        const Eigen::Vector3d pc = frame.Point(uc, vc);
+        const double pad_px = pad_radius * frame.f / pc.z();
+        const int pad_reach = static_cast<int>(std::floor(pad_px));
+        int total = 0;
+        int valid = 0;
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d sum2 = Eigen::Matrix3d::Zero();
+        // A plane needs no every pixel: sample the disc on a grid of ~12 per diameter (>= 100 points).
+        const int step = std::max(1, pad_reach / 6);
+        const int start = (pad_reach / step) * step;
+        for (int v = vc - start; v <= vc + pad_reach; v += step) {
+          for (int u = uc - start; u <= uc + pad_reach; u += step) {
+            if ((u - uc) * (u - uc) + (v - vc) * (v - vc) > pad_px * pad_px) continue;
+            ++total;  // off-image pixels count as holes: the pad may hang over what the camera missed
+            if (!frame.Valid(u, v)) continue;
+            ++valid;
+            const Eigen::Vector3d p = frame.Point(u, v) - pc;
+            sum += p;
+            sum2.noalias() += p * p.transpose();
+          }
         }
+        if (valid < 3 || valid < config.min_pad_coverage * total) continue;
+        const Eigen::Vector3d mean = sum / valid;
+        const Eigen::Matrix3d cov = sum2 / valid - mean * mean.transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+        const double rms = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+        const Eigen::Vector3d normal = eig.eigenvectors().col(0);
+        const double cos_tilt = std::min(1.0, std::abs(normal.dot(pc.normalized())));
+        const double tilt = std::acos(cos_tilt);
+        if (tilt > config.max_tilt) continue;
+        const double d = (frame.Lateral(uc, vc, pc.z()) - roi_lateral).norm();
+        const double quality = Gaussian(rms, config.flatness_sigma) * Gaussian(tilt, config.tilt_sigma) *
+                               Gaussian(d, config.roi_sigma);
+        scored.push_back(SuctionCandidate{true, static_cast<double>(uc), static_cast<double>(vc), quality});
       }
-      if (valid < 3 || valid < config.min_pad_coverage * total) continue;
-      const Eigen::Vector3d mean = sum / valid;
-      const Eigen::Matrix3d cov = sum2 / valid - mean * mean.transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-      const double rms = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
-      const Eigen::Vector3d normal = eig.eigenvectors().col(0);
-      const double cos_tilt = std::min(1.0, std::abs(normal.dot(pc.normalized())));
-      const double tilt = std::acos(cos_tilt);
-      if (tilt > config.max_tilt) continue;
-      const double d = (frame.Lateral(uc, vc, pc.z()) - roi_lateral).norm();
-      const double quality = Gaussian(rms, config.flatness_sigma) * Gaussian(tilt, config.tilt_sigma) *
-                             Gaussian(d, config.roi_sigma);
-      scored.push_back(SuctionCandidate{true, static_cast<double>(uc), static_cast<double>(vc), quality});
     }
-  }
+  };
+  score(config.pad_radius, config.edge_margin);
+  // A face too narrow for the 30 mm pad (a housing's 40 mm top seen with its edges' noise): the
+  // 10 mm pad, as far from the edges as its own radius.
+  if (scored.empty() && config.small_pad_radius > 0.0) score(config.small_pad_radius, config.small_pad_radius);
 
   // Best first (ties keep raster order: deterministic), then non-maximum suppression.
   std::stable_sort(scored.begin(), scored.end(),
@@ -508,6 +516,7 @@ void AnalyticGraspProposerConfig::Validate() const {
   if (suction_stride_px < 1) BadField("suction_stride_px", suction_stride_px, ">= 1");
   CheckPositive("pad_radius", pad_radius);
   CheckNonNegative("edge_margin", edge_margin);
+  CheckNonNegative("small_pad_radius", small_pad_radius);
   CheckUnit("min_pad_coverage", min_pad_coverage, false);
   CheckPositive("flatness_sigma", flatness_sigma);
   CheckPositive("tilt_sigma", tilt_sigma);

@@ -31,6 +31,9 @@ struct AnalyticGraspProposerConfig {
   /// No edge pixel (a step, or a hole next to the pixel) within this of the pad centre (m); the
   /// pad radius keeps the whole lip on one continuous, seen surface, which is what seals.
   double edge_margin{0.015};
+  /// Where the 30 mm pad fits nowhere, the search is repeated for this pad radius (the 10 mm "M"
+  /// pad), with an edge margin of its radius. 0 = the large pad only.
+  double small_pad_radius{0.005};
   double min_pad_coverage{0.8};    ///< fraction of the pad disc with valid depth (holes are unknown)
   double flatness_sigma{0.0015};   ///< m, RMS plane residual scale
   double tilt_sigma{20.0 * 3.14159265358979323846 / 180.0};  ///< rad
@@ -79,7 +82,9 @@ struct AnalyticGraspProposerConfig {
 ///           * exp(-tilt^2 / 2 tilt_sigma^2)        alignment: tilt = normal vs the ray to the camera
 ///           * exp(-d^2 / 2 roi_sigma^2)            closeness: d = lateral distance to the pen point
 ///
-/// followed by non-maximum suppression (nms_min_distance_px).
+/// followed by non-maximum suppression (nms_min_distance_px). The pad is the 30 mm one
+/// (pad_radius); where it fits nowhere, the search is repeated with small_pad_radius as both the
+/// pad's radius and the edge margin (the 10 mm pad on a face too narrow for the large one).
 ///
 /// Jaw. 2-D PCA of the segment's lateral points gives a minor and a major axis. The jaw closes
 /// along the minor axis (turned by jaw_angle_offsets) through the segment point nearest the

@@ -214,6 +214,24 @@ TEST(AnalyticProposerTest, SuctionOnALyingCylinderPrefersTheRidgeAndScoresBelowA
   EXPECT_LT(c.suction[0].quality, on_flat.suction[0].quality - 0.1);
 }
 
+// A 24 mm wide top leaves the 30 mm pad's centre nowhere 15 mm from both long edges: the 10 mm
+// pad's search finds it a strip down the middle, at least its radius from the edges.
+TEST(AnalyticProposerTest, SuctionFallsBackToTheSmallPadOnANarrowFace) {
+  const DepthImage depth = Render(BoxScene(0.078, 0.024, 0.030), K());
+  const Eigen::Vector2d roi = PixelOf(0.0, 0.0, kTop);
+  AnalyticGraspProposerConfig config;
+  config.small_pad_radius = 0.0;
+  EXPECT_TRUE(ProposeAnalyticGrasps(depth, K(), roi, config).suction.empty());
+  config = AnalyticGraspProposerConfig{};
+  const GraspCandidates c = ProposeAnalyticGrasps(depth, K(), roi, config);
+  ExpectWellFormed(c, config.top_k);
+  ASSERT_FALSE(c.suction.empty());
+  for (const SuctionCandidate& s : c.suction) {
+    EXPECT_NEAR(depth(static_cast<int>(s.u), static_cast<int>(s.v)), kTop, 1e-4) << "on the top face";
+    EXPECT_LE(std::abs(LateralOf(s.u, s.v, kTop).y()), 0.012 - config.small_pad_radius + 0.0012) << s.u << ", " << s.v;
+  }
+}
+
 TEST(AnalyticProposerTest, SuctionStaysOffAStepEdge) {
   Scene scene;
   scene.floor = kTop + 0.020;
@@ -270,8 +288,15 @@ TEST(AnalyticProposerTest, JawCentresOnAnUprightCylinder) {
   EXPECT_LT((Eigen::Vector2d(g.u, g.v) - PixelOf(0.010, -0.005, kTop)).norm(), 1.5);
   EXPECT_NEAR(g.width_px, Px(0.028 + config.jaw_clearance, kTop), 2.0);
   EXPECT_GT(g.quality, 0.5);
-  // A 28 mm face is too small for the 30 mm pad within the edge margin: no suction candidate.
-  EXPECT_TRUE(c.suction.empty());
+  // A 28 mm face is too small for the 30 mm pad within the edge margin: only the 10 mm pad's
+  // candidates, at least its radius inside the face.
+  ASSERT_FALSE(c.suction.empty());
+  for (const SuctionCandidate& s : c.suction) {
+    EXPECT_LE((LateralOf(s.u, s.v, kTop) - Eigen::Vector2d(0.010, -0.005)).norm(), 0.014 - config.small_pad_radius + 0.0012);
+  }
+  AnalyticGraspProposerConfig large_only = config;
+  large_only.small_pad_radius = 0.0;
+  EXPECT_TRUE(ProposeAnalyticGrasps(depth, K(), PixelOf(0.014, -0.001, kTop), large_only).suction.empty());
 }
 
 TEST(AnalyticProposerTest, APartTooWideForTheJawGetsLowQuality) {
@@ -319,7 +344,9 @@ TEST(AnalyticProposerTest, HolesAreHandled) {
   EXPECT_GT(c.grasp[0].quality, 0.5);
   EXPECT_LT(AngleBetween(c.grasp[0].theta, kPi / 2 - kPi), 3.0 * kPi / 180.0);  // across y
   // An 80 x 30 top is only 30 mm wide: the 30 mm pad has no room inside the margin.
-  EXPECT_TRUE(c.suction.empty());
+  AnalyticGraspProposerConfig large_only;
+  large_only.small_pad_radius = 0.0;
+  EXPECT_TRUE(ProposeAnalyticGrasps(depth, K(), roi, large_only).suction.empty());
 
   DepthImage empty(K().width(), K().height());
   const GraspCandidates none = ProposeAnalyticGrasps(empty, K(), roi, {});
@@ -437,6 +464,7 @@ TEST(AnalyticProposerTest, BadConfigNamesTheField) {
   };
   expect_bad([](auto& c) { c.pad_radius = -0.01; }, "pad_radius -0.01 must be positive and finite");
   expect_bad([](auto& c) { c.search_radius = NAN; }, "search_radius");
+  expect_bad([](auto& c) { c.small_pad_radius = -0.005; }, "small_pad_radius");
   expect_bad([](auto& c) { c.top_k = 0; }, "top_k 0 must be >= 1");
   expect_bad([](auto& c) { c.suction_stride_px = 0; }, "suction_stride_px");
   expect_bad([](auto& c) { c.min_pad_coverage = 1.5; }, "min_pad_coverage 1.5 must be in (0, 1]");

@@ -24,7 +24,7 @@ struct SurfaceRegionOptions {
 /// through 4-neighbours with valid depths that differ by at most max_step. Parts lying on the floor
 /// or on each other end at a depth step (or at the invalid pixels the sensor gives there), so it is
 /// "the face of this part" without a part-id image. Used by the grasp planner to tell whether a
-/// candidate lies on the part the operator touched, and where that face's middle is.
+/// candidate lies on the part the operator touched.
 /// An invalid seed (or one outside the image) gives an empty region.
 class SurfaceRegion {
  public:

@@ -171,10 +171,13 @@ struct GraspPlannerConfig {
 ///
 /// The gripper policy orders the candidates (suction-only, jaw-only, or both merged by quality:
 /// gripper switching); each is solved by GraspPoseSolver (plane fit around the pixel, approach
-/// against the surface normal), given a pad size (PadPolicy::kAuto: the largest flat disc) or a
-/// jaw opening and grip depth from the depth beside the part, then IK (collision-free, free yaw
+/// against the surface normal), given a pad size (PadPolicy::kAuto: the largest flat disc) or, for
+/// the jaw, the narrowest closing direction near the proposed one (widths measured in the depth
+/// image), an opening and a grip depth from the depth beside the part, then IK (collision-free, free yaw
 /// for the pad, half-turn symmetry for the jaw) at the pre-grasp pose and a collision-checked
-/// straight approach, both also checked against the parts the depth image shows. Refused candidates are listed with the reason. Computed on demand and
+/// straight approach, both also checked against the parts the depth image shows. Candidates on
+/// the bin floor, or off the touched part (roi_center: too far and not on the touched surface),
+/// are refused. Refused candidates are listed with the reason. Computed on demand and
 /// cached until an input changes: the sequencer evaluates it once per capture. A frame with an
 /// empty depth image (a dropped frame) gives kNoFrame, never an exception.
 class GraspPlanner final : public systems::LeafSystem {

@@ -24,7 +24,7 @@ struct PickSequencer::State {
   bool view_requested{false};
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
-  bool lifted_clear{false};    // the lift's first, straight part is done
+  bool lifted_clear{false};    // the running lift needs no joint move up over the rim after it
   double held_since{NAN};      // since when the gripper has reported the part without a break
   double lost_since{NAN};      // since when a lifted part has not been reported
   PickCause attempt_failure{PickCause::kOk};

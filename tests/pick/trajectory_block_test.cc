@@ -30,6 +30,13 @@ JointMotionRequest Request(std::uint64_t sequence, std::vector<Eigen::VectorXd> 
   return request;
 }
 
+JointMotionRequest StopRequest(std::uint64_t sequence) {
+  JointMotionRequest stop;
+  stop.sequence = sequence;
+  stop.stop = true;
+  return stop;
+}
+
 // Runs the block's update at time t (as the simulator would at a periodic event).
 void UpdateAt(PortHarness* h, double t) {
   h->SetTime(t);
@@ -197,9 +204,7 @@ TEST(TrajectoryBlockTest, AStopBrakesAFollowedPathWhereItIsAndSaysWhereItRests) 
   const double t_stop = planned.duration / 4;  // still speeding up
   h.SetTime(t_stop);
   const Eigen::VectorXd q_at_stop = h.EvalVector("q_ref");
-  JointMotionRequest stop;
-  stop.sequence = 2;
-  stop.stop = true;
+  JointMotionRequest stop = StopRequest(2);
   h.Fix("request", stop);
   UpdateAt(&h, t_stop);
   const JointMotionStatus braking = h.Eval<JointMotionStatus>("status");
@@ -246,10 +251,7 @@ TEST(TrajectoryBlockTest, AStopOfAGentleMotionBrakesAtTheFullLimits) {
   h.SetTime(t_stop);
   const double speed = h.EvalVector("v_ref").norm();  // the path speed: a straight line in joint space
   ASSERT_GT(speed, 0.1);
-  JointMotionRequest stop;
-  stop.sequence = 2;
-  stop.stop = true;
-  h.Fix("request", stop);
+  h.Fix("request", StopRequest(2));
   UpdateAt(&h, t_stop);
   const JointMotionStatus braking = h.Eval<JointMotionStatus>("status");
   const double full = motion::PathTrajectory(path, Limits(2)).max_path_acceleration();

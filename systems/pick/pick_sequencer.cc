@@ -25,8 +25,10 @@ struct PickSequencer::State {
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
   bool lifted_clear{false};    // the running lift needs no joint move up over the rim after it
-  double held_since{NAN};      // since when the gripper has reported the part without a break
-  double lost_since{NAN};      // since when a lifted part has not been reported
+  // Since when the gripper has reported the part without a break (grip), and has not reported a
+  // lifted part (lift, transfer); NaN when not.
+  double held_since{NAN};
+  double lost_since{NAN};
   PickCause attempt_failure{PickCause::kOk};
   std::string attempt_message;
 };
@@ -372,10 +374,8 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (!motion_done()) return;
       if (plan().tool == GraspTool::kJaw) {
         s->gripper.distance_mm = 0;  // close onto the part, force-limited
-        s->held_since = NAN;
         enter(PickPhase::kGrip, config_.jaw_close_timeout + 1.0);
       } else {
-        s->held_since = NAN;
         enter(PickPhase::kGrip, config_.seal_timeout + 1.0);
       }
       return;
@@ -413,7 +413,6 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         }
         request_motion(out_path, true, config_.lift_speed * PayloadSpeedFactor(plan()));
         s->lifted_clear = clear;
-        s->lost_since = NAN;
         enter(PickPhase::kLift, 30.0);
         return;
       }

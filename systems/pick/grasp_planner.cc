@@ -36,6 +36,18 @@ Eigen::Isometry3d MovedAlongZ(const Eigen::Isometry3d& X, double distance) {
   return moved;
 }
 
+// The surface the depth image shows on the camera ray through p_R (a 5 x 5 median of the depths
+// there), in R; nullopt where p_R does not image into the frame or it has no depth there.
+std::optional<Eigen::Vector3d> SeenOnRay(const Eigen::Vector3d& p_R, const plants::CameraFrame& frame) {
+  const perception::PixelProjection pixel = perception::RobotPointToPixel(p_R, frame.X_RC, frame.intrinsics);
+  if (!pixel.ok()) return std::nullopt;
+  const int u = static_cast<int>(std::lround(pixel.uv.x())), v = static_cast<int>(std::lround(pixel.uv.y()));
+  if (!frame.depth.Contains(u, v)) return std::nullopt;
+  const float d = frame.depth.MedianDepth(u, v, 2);
+  if (!(d > 0.0f) || !std::isfinite(d)) return std::nullopt;
+  return perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
+}
+
 }  // namespace
 
 std::string GraspPlan::GripperName() const {
@@ -455,17 +467,8 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
   // at their landing spots (a hole counts as free), at most jaw_max_grip_depth.
   double grip_depth = config_.jaw_max_grip_depth;
   for (const double side : {-1.0, 1.0}) {
-    const Eigen::Vector3d spot = solved.p_RT + side * (0.5 * opening + 0.005) * closing;
-    const perception::PixelProjection pixel = perception::RobotPointToPixel(spot, frame.X_RC, frame.intrinsics);
-    if (!pixel.ok()) continue;
-    const int u = static_cast<int>(std::lround(pixel.uv.x()));
-    const int v = static_cast<int>(std::lround(pixel.uv.y()));
-    if (!frame.depth.Contains(u, v)) continue;
-    const float d = frame.depth.MedianDepth(u, v, 2);
-    if (!(d > 0.0f) || !std::isfinite(d)) continue;
-    const Eigen::Vector3d below = perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
-    const double room = -(below - solved.p_RT).dot(n) - config_.jaw_floor_clearance;
-    grip_depth = std::min(grip_depth, room);
+    const std::optional<Eigen::Vector3d> below = SeenOnRay(solved.p_RT + side * (0.5 * opening + 0.005) * closing, frame);
+    if (below) grip_depth = std::min(grip_depth, -(*below - solved.p_RT).dot(n) - config_.jaw_floor_clearance);
   }
   // The solver's x axis is the closing direction; the fingers of the UR10 model close along the
   // tcp frame's y axis: turn the target by -90 deg about z. The grip goes no deeper than leaves the
@@ -473,14 +476,8 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
   // image shows under it: the floor beside a low part.
   const Eigen::Isometry3d X_tcp0 = solved.X_RT * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d pad_tip = (X_tcp0 * X_TS_).translation();
-  const perception::PixelProjection pad_pixel = perception::RobotPointToPixel(pad_tip, frame.X_RC, frame.intrinsics);
-  if (pad_pixel.ok()) {
-    const int u = static_cast<int>(std::lround(pad_pixel.uv.x())), v = static_cast<int>(std::lround(pad_pixel.uv.y()));
-    const float d = frame.depth.Contains(u, v) ? frame.depth.MedianDepth(u, v, 2) : 0.0f;
-    if (d > 0.0f && std::isfinite(d)) {
-      const Eigen::Vector3d below = perception::PixelToRobotPoint(pad_pixel.uv.x(), pad_pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
-      grip_depth = std::min(grip_depth, (pad_tip - below).dot(n) - config_.jaw_floor_clearance);
-    }
+  if (const std::optional<Eigen::Vector3d> below = SeenOnRay(pad_tip, frame)) {
+    grip_depth = std::min(grip_depth, (pad_tip - *below).dot(n) - config_.jaw_floor_clearance);
   }
   if (grip_depth < config_.jaw_min_grip_depth) {
     *why = "no room for the fingers beside the part, or for the pad beside them (" + Mm(std::max(grip_depth, 0.0)) +

@@ -71,7 +71,7 @@ std::string PickTrialArtifacts::TraceHeader() {
 struct PickSimulation::ScenePool {
   explicit ScenePool(int size) : flags(static_cast<size_t>(size)), scenes(static_cast<size_t>(size)) {}
   std::vector<std::once_flag> flags;
-  std::vector<bullet::Scene> scenes;
+  std::vector<std::shared_ptr<const bullet::Scene>> scenes;
 };
 
 PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue catalogue, std::uint64_t base_seed)
@@ -97,15 +97,18 @@ PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue
 
 PickSimulation::~PickSimulation() = default;
 
-const bullet::Scene& PickSimulation::SceneForTrial(std::int64_t index) const {
-  const auto j = static_cast<size_t>(index % config_.scene_pool);
-  std::call_once(pool_->flags[j], [&] {
+std::shared_ptr<const bullet::Scene> PickSimulation::SceneForTrial(std::int64_t index) const {
+  const auto settle = [&](std::int64_t j) {
     bullet::BinSceneOptions options;
     options.num_parts = config_.parts_per_bin;
     options.mix = config_.mix;
-    options.seed = DeriveSeed(base_seed_ ^ 0x5CE9E5ull, j);
-    pool_->scenes[j] = bullet::GenerateBinScene(catalogue_, options, cell_);
-  });
+    options.seed = DeriveSeed(base_seed_ ^ 0x5CE9E5ull, static_cast<std::uint64_t>(j));
+    return std::make_shared<const bullet::Scene>(bullet::GenerateBinScene(catalogue_, options, cell_));
+  };
+  // No pool: nothing is kept, so memory stays flat however many trials run.
+  if (config_.scene_pool == 0) return settle(index);
+  const auto j = static_cast<size_t>(index % config_.scene_pool);
+  std::call_once(pool_->flags[j], [&] { pool_->scenes[j] = settle(static_cast<std::int64_t>(j)); });
   return pool_->scenes[j];
 }
 
@@ -132,7 +135,7 @@ PickDiagram PickSimulation::BuildTrialDiagram(const bullet::Scene& scene, std::u
 }
 
 std::string PickSimulation::DiagramDot() const {
-  return BuildTrialDiagram(SceneForTrial(0), base_seed_, false).diagram->GetGraphvizString();
+  return BuildTrialDiagram(*SceneForTrial(0), base_seed_, false).diagram->GetGraphvizString();
 }
 
 PickTrialRecord PickSimulation::RunTrial(const systems::TrialInfo& info, PickTrialArtifacts* artifacts) const {
@@ -143,8 +146,8 @@ PickTrialRecord PickSimulation::RunTrial(const systems::TrialInfo& info, PickTri
   RandomGenerator trial_rng(info.seed);
   const bool leak = trial_rng.Uniform() < config_.faults.vacuum_leak_probability;
   try {
-    const bullet::Scene& scene = SceneForTrial(info.index);
-    PickDiagram pick = BuildTrialDiagram(scene, info.seed, leak);
+    const std::shared_ptr<const bullet::Scene> scene = SceneForTrial(info.index);
+    PickDiagram pick = BuildTrialDiagram(*scene, info.seed, leak);
     const systems::Diagram& diagram = *pick.diagram;
     std::unique_ptr<systems::Context> context = diagram.CreateDefaultContext();
     RandomGenerator generator(DeriveSeed(info.seed, 2));

@@ -36,13 +36,13 @@ struct PickTrialArtifacts {
 /// The Monte-Carlo harness of `tracepick simulate`: the pick diagram (BuildPickDiagram) on the
 /// Bullet plant with a simulated operator, one trial per seed.
 ///
-/// Trial i runs scene (i mod scene_pool) — a bin of parts_per_bin parts settled from seed
-/// DeriveSeed(base_seed, pool index) — with the operator, depth noise and faults drawn from the
+/// Trial i runs scene i (scene_pool 0) or scene (i mod scene_pool) — a bin of parts_per_bin
+/// parts settled from seed DeriveSeed(base_seed, scene index) — with the operator, depth noise and faults drawn from the
 /// trial's seed, so a trial is a pure function of (base seed, i): the same on any thread count,
 /// alone (--trial I) or in a run. The outcome comes from the sequencer; the ground truth then
 /// decides: the touched part must lie at the place point (else wrong_part / not_placed).
 ///
-/// Thread-safe: RunTrial is const; scenes are settled once on first use and shared; the motion
+/// Thread-safe: RunTrial is const; pooled scenes are settled once on first use and shared; the motion
 /// planner and the FCN predictor are shared by every trial.
 class PickSimulation {
  public:
@@ -60,8 +60,10 @@ class PickSimulation {
   PickTrialRecord RunTrial(const systems::TrialInfo& info, PickTrialArtifacts* artifacts = nullptr) const;
   /// The pick diagram of scene 0 as Graphviz DOT.
   std::string DiagramDot() const;
-  /// The settled scene trial `index` uses.
-  const bullet::Scene& SceneForTrial(std::int64_t index) const;
+  /// The settled scene trial `index` uses: scene `index` mod scene_pool, settled once and kept,
+  /// or with scene_pool 0 scene `index`, settled for this call (the same scene a pool larger than
+  /// `index` holds).
+  std::shared_ptr<const bullet::Scene> SceneForTrial(std::int64_t index) const;
 
  private:
   PickDiagram BuildTrialDiagram(const bullet::Scene& scene, std::uint64_t seed, bool vacuum_leak) const;

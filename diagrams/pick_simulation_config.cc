@@ -50,7 +50,9 @@ void PickSimulationConfig::Validate() const {
     throw std::invalid_argument(std::string("models.precision: ") + e.what());
   }
   if (parts_per_bin < 1) throw std::invalid_argument("scene.parts_per_bin must be >= 1, got " + std::to_string(parts_per_bin));
-  if (scene_pool < 1) throw std::invalid_argument("scene.pool must be >= 1, got " + std::to_string(scene_pool));
+  if (scene_pool < 0) {
+    throw std::invalid_argument("scene.pool must be >= 0 (0 = a new scene per trial), got " + std::to_string(scene_pool));
+  }
   motion::JointLimits::Named(joint_limits);  // throws for an unknown set
   if (!(obstacle_padding >= 0.0 && obstacle_padding <= 0.05)) {
     throw std::invalid_argument("motion.obstacle_padding must be in [0, 0.05] m, got " + std::to_string(obstacle_padding));

@@ -45,11 +45,13 @@ struct PickSimulationConfig {
   /// Both networks at once on two one-thread workers (FcnPredictorConfig::parallel_networks):
   /// for one cell in real time (`tracepick run`); Monte-Carlo runs already use every core.
   bool parallel_networks{false};
-  /// Scene: parts dropped into the bin, drawn from `mix` (empty: the whole catalogue). Trials
-  /// cycle through `scene_pool` settled bins (scene j seeded from the run seed and j).
+  /// Scene: parts dropped into the bin, drawn from `mix` (empty: the whole catalogue). Trial i
+  /// settles its own bin, scene i (scene_pool 0), or trials cycle through `scene_pool` bins
+  /// settled once (scene j seeded from the run seed and j): faster, but trials in one bin are
+  /// not independent, so per-part rates then describe only the few parts those bins hold.
   int parts_per_bin{6};
   std::vector<std::string> mix;
-  int scene_pool{8};
+  int scene_pool{0};
   bool depth_noise{true};  ///< RealSense depth noise on the captures
   std::string joint_limits{"ur10_default"};  ///< a motion::JointLimits::Named set
   /// The planner keeps the robot this far (m) from the bin's walls and rim: its collision model

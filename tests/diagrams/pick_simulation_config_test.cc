@@ -62,7 +62,7 @@ TEST(PickSimulationConfigTest, BadInputNamesFileKeyAndProblem) {
       {"gripper: {policy: both}\n", "unknown gripper policy 'both'"},
       {"poses: {place: [1, 2]}\n", "poses.place: expected 3 numbers, got 2"},
       {"faults: {camera_drop: 2}\n", "drop_probability must be in [0, 1]"},
-      {"scene: {pool: 0}\n", "scene.pool must be >= 1"},
+      {"scene: {pool: -1}\n", "scene.pool must be >= 0"},
       {"motion: {joint_limits: nope}\n", "nope"},
       {"sequencer: {max_attempts: 0}\n", "max_attempts"},
       {"operator: {target: nearest}\n", "unknown target 'nearest'"},

@@ -11,9 +11,15 @@ parts:
     friction: 0.45
     restitution: 0.1
     color: [178, 182, 190]
-    # The outer box; the cavity is ignored (parts do not nest in the bin simulation).
+    # An open box like the mesh: the 6 mm top and four 3 mm walls around the 72 x 34 x 24 mm
+    # cavity, which opens at -z. A housing lying open side up shows the camera its cavity, so the
+    # physics must have one too (a pad pressed on a solid box there would touch only wall rims).
     collision:
-      - {shape: box, size: [0.078, 0.040, 0.030]}
+      - {shape: box, size: [0.078, 0.040, 0.006], xyz: [0, 0, 0.012]}
+      - {shape: box, size: [0.078, 0.003, 0.024], xyz: [0, 0.0185, -0.003]}
+      - {shape: box, size: [0.078, 0.003, 0.024], xyz: [0, -0.0185, -0.003]}
+      - {shape: box, size: [0.003, 0.034, 0.024], xyz: [0.0375, 0, -0.003]}
+      - {shape: box, size: [0.003, 0.034, 0.024], xyz: [-0.0375, 0, -0.003]}
 
   - name: gearwheel
     # Polyamide, not steel: the thesis labels jaw grasps on this gear (table 3.2), and its jaw

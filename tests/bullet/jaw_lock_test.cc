@@ -96,10 +96,11 @@ TEST(JawLockTest, AFingerPressedOntoAPartByTheArmStaysStable) {
   EXPECT_GT(world.CalcFramePose("tcp").translation().z(), 0.030);
   // ...and the fingers stayed stable where the jaw holds them (the old jaw: 1.1 m/s after 6 mm
   // inwards). The fingers end up wedged over the housing with the arm's press on them: their end
-  // stops give up to ~1 mm under that load (the solver's compliance, not a blow-up).
+  // stops give up to ~2 mm each under that load (the solver's compliance, not a blow-up; 1.7 mm
+  // since the housing's collision shape has its cavity, 1 mm with the solid box before).
   EXPECT_LT(max_speed, 0.5);
   EXPECT_GT(min_width, 0.039);
-  EXPECT_LT(max_width, 0.043);
+  EXPECT_LT(max_width, 0.044);
 }
 
 // Found with the self-locking jaw's first version (which only stopped backdriving), `simulate

@@ -47,15 +47,24 @@ TEST(PartCatalogueTest, DefaultCatalogueHoldsTheFiveThesisParts) {
 
 TEST(PartCatalogueTest, PartFramesAndCollisionShapes) {
   const PartCatalogue catalogue = PartCatalogue::LoadDefault();
-  // The housing is open at the bottom: its COM lies above the box centre, so its collision box
-  // sits below P's origin, covering exactly the mesh bounds.
+  // The housing is open at the bottom: its COM lies above the centre of its bounds. Its collision
+  // shape is an open box like the mesh: five boxes that together cover exactly the mesh bounds,
+  // leaving the cavity (24 mm deep from the open side) empty.
   const PartType& housing = catalogue.Get("housing");
-  ASSERT_EQ(housing.collision.size(), 1u);
-  const CollisionPrimitive& box = housing.collision[0];
-  EXPECT_EQ(box.kind, CollisionPrimitive::Kind::kBox);
-  EXPECT_LT(box.X_PG.translation().z(), -0.002);
-  EXPECT_LT((box.X_PG.translation() - housing.visual_mesh.Bounds().center()).norm(), 1e-12);
-  EXPECT_LT((box.size - housing.visual_mesh.Bounds().sizes()).norm(), 1e-9);
+  const Eigen::AlignedBox3d bounds = housing.visual_mesh.Bounds();
+  EXPECT_LT(bounds.center().z(), -0.002);
+  ASSERT_EQ(housing.collision.size(), 5u);
+  Eigen::AlignedBox3d covered;
+  const Eigen::Vector3d cavity_center = bounds.center() - Eigen::Vector3d(0, 0, 0.003);
+  for (const CollisionPrimitive& box : housing.collision) {
+    EXPECT_EQ(box.kind, CollisionPrimitive::Kind::kBox);
+    covered.extend(box.X_PG * Eigen::Vector3d(box.size / 2.0));
+    covered.extend(box.X_PG * Eigen::Vector3d(-box.size / 2.0));
+    const Eigen::Vector3d c = box.X_PG.inverse() * cavity_center;
+    EXPECT_FALSE((c.cwiseAbs().array() < (box.size / 2.0).array()).all()) << "a box fills the cavity";
+  }
+  EXPECT_LT((covered.min() - bounds.min()).norm(), 1e-9);
+  EXPECT_LT((covered.max() - bounds.max()).norm(), 1e-9);
   // Gearwheel: one tip cylinder along P's z (bore ignored for physics).
   const PartType& gear = catalogue.Get("gearwheel");
   ASSERT_EQ(gear.collision.size(), 1u);

@@ -116,6 +116,12 @@ CLI::App* AddTrainCommand(CLI::App* parent, TrainOptions* o) {
   train->add_option("--flip-copies", o->flip_copies, "Vertically flipped copies per training sample (thesis: 1)")
       ->capture_default_str()
       ->check(CLI::Range(0, 16));
+  train->add_option("--crop-jitter", o->crop_jitter_px,
+                    "Training crops: centre up to PX pixels off the label per axis, seeded (0 = on the label, "
+                    "as the thesis; validation crops stay on the label)")
+      ->type_name("PX")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   train->add_option("--architecture", o->architecture,
                     "Layers, e.g. c16k11,c16k5,p,c16k5,c16k5,p,c32k5d2,c32k5d4,u,c16k3,u,c16k3 (the default)")
       ->type_name("TEXT");
@@ -140,7 +146,10 @@ int RunTrain(const TrainOptions& o, std::ostream& out, std::ostream& err, bool e
   SampleBuilderConfig builder;
   builder.preprocess.crop_size = o.crop_size;
   std::vector<DatasetIssue> skipped;
-  std::vector<FcnSample> training = BuildDatasetSamples(split.train, task, builder, &skipped);
+  SampleBuilderConfig jittered = builder;
+  jittered.center_jitter_px = o.crop_jitter_px;
+  jittered.jitter_seed = o.seed;
+  std::vector<FcnSample> training = BuildDatasetSamples(split.train, task, jittered, &skipped);
   const std::vector<FcnSample> validation = BuildDatasetSamples(split.validation, task, builder, &skipped);
   for (const DatasetIssue& issue : skipped) err << "train: skipped " << issue.file << ": " << issue.reason << "\n";
   if (training.empty()) {
@@ -205,6 +214,7 @@ int RunTrain(const TrainOptions& o, std::ostream& out, std::ostream& err, bool e
   metadata.seed = o.seed;
   metadata.training_samples = static_cast<int>(training.size());
   metadata.validation_samples = static_cast<int>(validation.size());
+  metadata.crop_jitter_px = o.crop_jitter_px;
   SaveFcnModel(model, metadata, model_path.string());
   WriteLossesCsv(result, task, (dir / "losses.csv").string());
   WriteLossPlot(result, o.model + " model: MSE loss per epoch (best epoch " + std::to_string(result.best_epoch) + ")",

@@ -22,6 +22,7 @@ struct TrainOptions {
   double validation_fraction{0.15};  ///< thesis: 240 of 1704 suction samples
   int crop_size{156};
   int flip_copies{1};               ///< vertically flipped copies per training sample (thesis)
+  double crop_jitter_px{0.0};       ///< training crops' centre offset from the label (SampleBuilderConfig)
   std::string architecture;         ///< FcnArchitecture text; empty = default
   int threads{2};
 };

@@ -1,5 +1,7 @@
 #include "tracepick/perception/dataset/sample_builder.h"
 
+#include <cmath>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,6 +40,13 @@ void FillTargets(FcnSample& sample, const LabelMeFile& labels, FcnTask task,
   }
 }
 
+// FNV-1a: a seed for one crop that does not depend on the standard library's std::hash.
+std::uint64_t CropSeed(std::uint64_t seed, const std::string& name) {
+  std::uint64_t h = 1469598103934665603ull ^ seed;
+  for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 }  // namespace
 
 std::vector<FcnSample> BuildTrainingSamples(const DatasetFrame& frame, const DepthImage& depth,
@@ -50,14 +59,24 @@ std::vector<FcnSample> BuildTrainingSamples(const DatasetFrame& frame, const Dep
        << frame.labels.image_height;
     throw std::invalid_argument(os.str());
   }
+  if (!(config.center_jitter_px >= 0.0) || !std::isfinite(config.center_jitter_px)) {
+    throw std::invalid_argument("center_jitter_px must be finite and >= 0, got " +
+                                std::to_string(config.center_jitter_px));
+  }
   std::vector<FcnSample> out;
   for (size_t i = 0; i < frame.labels.shapes.size(); ++i) {
     const LabelMeShape& s = frame.labels.shapes[i];
     if (IsSuctionLabel(s.label) != (task == FcnTask::kSuction)) continue;
-    const Eigen::Vector2d c = LabelCenter(s);
-    const CropWindow window = CropWindow::CenteredAt(c.x(), c.y(), config.preprocess.crop_size);
     FcnSample sample;
     sample.name = frame.Name() + "#" + std::to_string(i);
+    Eigen::Vector2d c = LabelCenter(s);
+    if (config.center_jitter_px > 0.0) {
+      std::mt19937_64 rng(CropSeed(config.jitter_seed, sample.name));
+      std::uniform_real_distribution<double> offset(-config.center_jitter_px, config.center_jitter_px);
+      const double du = offset(rng);
+      c += Eigen::Vector2d(du, offset(rng));
+    }
+    const CropWindow window = CropWindow::CenteredAt(c.x(), c.y(), config.preprocess.crop_size);
     sample.part = frame.part;
     try {
       sample.input = PreprocessDepth(depth, window, config.preprocess);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct SampleBuilderConfig {
   GraspLabelConfig grasp;
   /// Grasp targets: 4 channels {quality, sin, cos, width} (GG-CNN) or 3 without width (thesis).
   bool grasp_width_channel{true};
+  /// Training crops only: each crop's centre is moved off its label by a uniform offset of up to
+  /// this many pixels per axis, drawn from (jitter_seed, frame name, shape index), so the same
+  /// data gives the same crops. At run time the crop is centred on the touched pixel, not on a
+  /// good one: without the offset the network learns that the crop centre is always good.
+  double center_jitter_px{0.0};
+  std::uint64_t jitter_seed{0};
 };
 
 /// A run-time crop: the network input and where it sits in the full image.
@@ -31,7 +38,7 @@ struct RuntimeCrop {
 
 /// Training / evaluation samples of one frame (thesis 3.1.4): one sample per label of the task
 /// (suction: every suction point; grasp: every grasp line), the crop centred at that label's
-/// point (suction) or line midpoint (grasp). Targets and ground truth include every label of the
+/// point (suction) or line midpoint (grasp), moved by config.center_jitter_px. Targets and ground truth include every label of the
 /// task that falls into the crop (not just the centring one), in crop pixels. name =
 /// "<frame.Name()>#<shape index>", part = frame.part. `depth` must be the frame's depth image
 /// (std::invalid_argument if its size differs from imageWidth x imageHeight). A frame without

@@ -52,7 +52,8 @@ std::string FcnModelMetadata::ToJson() const {
                       {"best_validation_loss", std::isfinite(best_validation_loss) ? Json(best_validation_loss) : Json()},
                       {"seed", seed},
                       {"training_samples", training_samples},
-                      {"validation_samples", validation_samples}};
+                      {"validation_samples", validation_samples},
+                      {"crop_jitter_px", crop_jitter_px}};
   return json.dump(2) + "\n";
 }
 
@@ -104,6 +105,8 @@ FcnModelMetadata FcnModelMetadata::FromJson(const std::string& text, const std::
     m.seed = Field<std::uint64_t>(t, "seed", where);
     m.training_samples = Field<int>(t, "training_samples", where);
     m.validation_samples = Field<int>(t, "validation_samples", where);
+    // Absent in models written before the jitter existed: they were trained on centred crops.
+    if (t.contains("crop_jitter_px")) m.crop_jitter_px = Field<double>(t, "crop_jitter_px", where);
   }
   if (m.output_channels != FcnOutputChannels(m.task) && !(m.task == FcnTask::kGrasp && m.output_channels == 3)) {
     throw std::runtime_error(source + ": output_channels " + std::to_string(m.output_channels) + " does not fit task '" +

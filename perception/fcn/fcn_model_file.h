@@ -36,6 +36,7 @@ struct FcnModelMetadata {
   std::uint64_t seed{0};
   int training_samples{0};
   int validation_samples{0};
+  double crop_jitter_px{0.0};  ///< SampleBuilderConfig::center_jitter_px of the training crops
 
   std::string ToJson() const;
   /// Throws std::runtime_error starting with `source` and naming the field.

@@ -1,5 +1,6 @@
 #include "tracepick/perception/dataset/dataset.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -216,6 +217,42 @@ TEST(SampleBuilderTest, TrainingCropsAreCentredOnTheLabels) {
 
 // The whole dataset side end to end: toy data -> samples -> "oracle" predictions (the targets
 // themselves) -> the evaluation contract, which must then report 100%.
+TEST(SampleBuilderTest, JitteredCropsMoveOffTheirLabelsReproducibly) {
+  ScratchDir dir("sample_builder_jitter");
+  WriteToyDataset(dir.path(), SmallToy());
+  const LoadedDataset d = LoadDataset(dir.path(), BadSamplePolicy::kThrow);
+  const DatasetFrame& f = d.frames[0];
+  const DepthImage depth = LoadFrameDepth(f);
+  SampleBuilderConfig config;
+  config.preprocess.crop_size = 64;
+  config.center_jitter_px = 10.0;
+  config.jitter_seed = 7;
+  const auto a = BuildTrainingSamples(f, depth, FcnTask::kSuction, config);
+  ASSERT_EQ(a.size(), f.labels.SuctionShapes().size());
+  int moved = 0;
+  for (const FcnSample& s : a) {
+    // The centring label is still in the crop, within the jitter (plus rounding) of the centre.
+    double nearest = 1e9;
+    for (const auto& disc : s.suction_discs) {
+      nearest = std::min(nearest, (disc.head<2>() - Eigen::Vector2d(32, 32)).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(nearest, 10.0 + 1.0) << s.name;
+    if (nearest > 1.5) ++moved;
+  }
+  EXPECT_GT(moved, 0);
+  // The same seed gives the same crops; another seed other crops.
+  const auto b = BuildTrainingSamples(f, depth, FcnTask::kSuction, config);
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].input == b[i].input) << a[i].name;
+  config.jitter_seed = 8;
+  const auto c = BuildTrainingSamples(f, depth, FcnTask::kSuction, config);
+  bool differs = false;
+  for (size_t i = 0; i < a.size(); ++i) differs |= !(a[i].input == c[i].input);
+  EXPECT_TRUE(differs);
+  config.center_jitter_px = -1.0;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(BuildTrainingSamples(f, depth, FcnTask::kSuction, config),
+                                  std::invalid_argument, "center_jitter_px must be finite and >= 0");
+}
+
 TEST(SampleBuilderTest, OraclePredictionsScorePerfectly) {
   ScratchDir dir("sample_oracle");
   ToyDatasetConfig toy = SmallToy();

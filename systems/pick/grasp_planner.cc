@@ -87,6 +87,7 @@ void GraspPlannerConfig::Validate() const {
   RequirePositive("pad_flatness_rms", pad_flatness_rms);
   RequireNonNegative("pad_search_radius", pad_search_radius);
   RequirePositive("pad_search_step", pad_search_step);
+  RequireNonNegative("pad_holder_radius", pad_holder_radius);
   if (!(pad_weight_medium > 0.0 && pad_weight_medium <= 1.0 && pad_weight_small > 0.0 && pad_weight_small <= 1.0)) {
     throw std::invalid_argument("GraspPlannerConfig: pad_weight_medium and pad_weight_small must be in (0, 1], got " +
                                 std::to_string(pad_weight_medium) + " and " + std::to_string(pad_weight_small));
@@ -341,15 +342,37 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
       if (first_why.empty()) first_why = failed;
       return std::nullopt;
     };
-    if (auto fit = fits(c.u, c.v)) return fit;
-    if (px_per_m > 0.0 && config_.pad_search_radius > 0.0) {
-      for (double ring = config_.pad_search_step; ring <= config_.pad_search_radius + 1e-9; ring += config_.pad_search_step) {
-        for (int k = 0; k < 8; ++k) {
+    // A pad as wide as its holder takes the first fit; a smaller one the fit whose holder circle
+    // misses the surface least, stopping at one that misses nowhere.
+    const bool narrower_than_holder = r + 1e-9 < config_.pad_holder_radius;
+    std::optional<PadFit> best;
+    int best_misses = 0;
+    const auto consider = [&](double u, double v) {  // true: stop searching
+      std::optional<PadFit> fit = fits(u, v);
+      if (!fit) return false;
+      if (!narrower_than_holder) {
+        best = std::move(fit);
+        return true;
+      }
+      const int misses = CountRimMisses(fit->solved, config_.pad_holder_radius + config_.rim_margin, frame);
+      // Farther positions must miss clearly less: a point or two is pixel rounding, not room.
+      if (!best || misses < best_misses - 2) {
+        best = std::move(fit);
+        best_misses = misses;
+      }
+      return best_misses == 0;
+    };
+    bool done = consider(c.u, c.v);
+    if (!done && px_per_m > 0.0 && config_.pad_search_radius > 0.0) {
+      for (double ring = config_.pad_search_step; !done && ring <= config_.pad_search_radius + 1e-9;
+           ring += config_.pad_search_step) {
+        for (int k = 0; k < 8 && !done; ++k) {
           const double a = M_PI / 4.0 * k;
-          if (auto fit = fits(c.u + ring * px_per_m * std::cos(a), c.v + ring * px_per_m * std::sin(a))) return fit;
+          done = consider(c.u + ring * px_per_m * std::cos(a), c.v + ring * px_per_m * std::sin(a));
         }
       }
     }
+    if (best) return best;
     reasons += name + ": " + first_why + "; ";
   }
   *why = reasons.empty() ? "no pad fits" : reasons.substr(0, reasons.size() - 2);

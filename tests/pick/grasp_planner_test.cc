@@ -71,6 +71,53 @@ TEST(GraspPlannerTest, PlansASuctionPickOnTheBoxTop) {
   EXPECT_LT((end.translation() - plan.X_RT.translation()).norm(), 1e-6);
 }
 
+// A housing lying open side up, seen from 0.45 m: its 72 x 34 mm cavity floor 6 mm above the
+// table (long side along R's x), 3 mm walls up to 30 mm, which the camera loses (a D435's
+// stereo fails at such jumps: no depth over the walls and a pixel either side), the table
+// around it.
+plants::CameraFrame PocketFrame() {
+  plants::CameraFrame frame;
+  frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
+  const Eigen::Vector3d floor(0.6, 0.3, 0.006);
+  frame.X_RC = LookingDown(floor + Eigen::Vector3d(0, 0, 0.45));
+  frame.depth = perception::DepthImage(frame.intrinsics.width(), frame.intrinsics.height());
+  const double pixel = 0.45 / frame.intrinsics.fx();  // m per pixel at the pocket
+  for (int v = 0; v < frame.depth.height(); ++v) {
+    for (int u = 0; u < frame.depth.width(); ++u) {
+      const Eigen::Vector3d ray = frame.X_RC.linear() * frame.intrinsics.RayAtUnitDepth(u, v);
+      const Eigen::Vector3d o = frame.X_RC.translation();
+      const double s_floor = (0.006 - o.z()) / ray.z();
+      const Eigen::Vector3d p = o + s_floor * ray;
+      const double dx = std::abs(p.x() - 0.6), dy = std::abs(p.y() - 0.3);
+      const bool inside = dx < 0.036 - pixel && dy < 0.017 - pixel;
+      const bool wall = dx < 0.039 + pixel && dy < 0.020 + pixel;
+      frame.depth.set(u, v, inside ? static_cast<float>(s_floor) : wall ? 0.0f : static_cast<float>(-o.z() / ray.z()));
+    }
+  }
+  return frame;
+}
+
+TEST(GraspPlannerTest, ASmallPadInAPocketKeepsItsHolderOffTheWalls) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(PocketFrame());
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  config.pad = PadPolicy::kMedium;
+  perception::GraspCandidates candidates;
+  // 8 mm off the pocket's middle line: the 10 mm pad fits there, but its 30 mm holder would land
+  // on the wall 17 mm from the middle.
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.6, 0.308, 0.006});
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  EXPECT_EQ(plans.plans.front().pad, plants::PadSize::kMedium);
+  EXPECT_LT(std::abs(plans.plans.front().p_RS.y() - 0.3), 0.0045);  // moved towards the middle
+  // Without the holder's check the pad stays where it was proposed.
+  config.pad_holder_radius = 0.0;
+  const GraspPlans plain = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plain.ok()) << plain.message;
+  EXPECT_NEAR(plain.plans.front().p_RS.y(), 0.308, 0.002);
+}
+
 // A 20 x 20 mm post (like the motor): the vacuum pad, 45 mm beside the jaw and 10 mm lower than
 // its fingertips, stays clear of it.
 TEST(GraspPlannerTest, PlansAJawPickAcrossTheBox) {

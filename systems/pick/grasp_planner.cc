@@ -276,6 +276,31 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
                                 std::to_string(option.index) + ": " + why);
     }
   }
+  // Last, the point the operator touched, unless a proposed pad was already tried there: a
+  // network's peak on the floor beside a thin plate, or a pad that failed to seal, should not
+  // lose a part the operator pointed at.
+  if (suction && config_.touched_point_fallback && roi_center && roi_center->allFinite() &&
+      static_cast<int>(result.plans.size()) < config_.max_plans) {
+    const perception::SuctionCandidate touched{true, roi_center->x(), roi_center->y(), 0.0};
+    bool proposed = false;
+    for (const perception::SuctionCandidate& c : candidates.suction) {
+      proposed = proposed || (c.found && std::hypot(c.u - touched.u, c.v - touched.v) <= 2.0);
+    }
+    if (!proposed) {
+      std::string why;
+      std::optional<GraspPlan> plan;
+      const std::optional<PadFit> fit = FitPad(touched, *frame, &why);
+      if (fit && (why = off_roi(fit->solved.p_RT, fit->u, fit->v)).empty()) {
+        plan = PlanSuction(touched, -1, *fit, *frame, q, &why);
+      }
+      if (plan) {
+        plan->score = 0.0;
+        result.plans.push_back(std::move(*plan));
+      } else {
+        result.rejected.push_back("the touched point: " + why);
+      }
+    }
+  }
   if (result.plans.empty()) {
     result.status = GraspPlans::Status::kNoFeasible;
     result.message = "no candidate is executable";

@@ -25,7 +25,7 @@ namespace tracepick::pick {
 struct GraspPlan {
   GraspTool tool{GraspTool::kSuction};
   plants::PadSize pad{plants::PadSize::kLarge};  ///< suction only
-  int candidate{0};          ///< index in its proposer list (suction or grasp)
+  int candidate{0};          ///< index in its proposer list (suction or grasp); -1: the touched point
   double u{0.0}, v{0.0};     ///< the candidate's pixel
   double theta{0.0};         ///< jaw closing direction in the image (rad)
   double quality{0.0};       ///< as proposed
@@ -163,6 +163,9 @@ struct GraspPlannerConfig {
   /// pre-grasp pose and along the approach: the motion planner knows only the table and the bin.
   bool check_scene_clearance{true};
   DepthClearanceOptions scene_clearance;
+  /// With roi_center connected, the touched pixel itself is planned as a suction candidate after
+  /// the proposed ones (candidate -1, score 0) unless one was proposed within 2 px of it.
+  bool touched_point_fallback{true};
   /// Candidates tried per list, and executable plans kept.
   int max_candidates{6};
   int max_plans{4};

@@ -271,18 +271,25 @@ TEST(GraspPlannerTest, TurnsTheJawAcrossALyingCylinderAndMeasuresItsWidth) {
 // The operator touched one end of a 120 x 40 mm box top; the candidate lies 60 mm off, at its
 // other end: farther than max_roi_distance, but on the touched surface. Cut in two by a 10 mm gap
 // (two parts side by side, at one height), the same candidate is on a neighbour and refused.
-TEST(GraspPlannerTest, AcceptsAFarCandidateOnTheTouchedSurfaceOnly) {
-  GraspPlannerConfig config;
-  config.gripper = GripperPolicy::kSuctionOnly;
-  const GraspPlanner planner(DefaultCellPlanner(), config);
-  const plants::CameraFrame whole = BoxFrame(0.12, 0.04);
-  plants::CameraFrame split = whole;
+// A 120 x 40 mm box top, and the same cut in two by a 10 mm gap at x = 0.6 (two neighbours).
+plants::CameraFrame SplitBoxFrame() {
+  plants::CameraFrame split = BoxFrame(0.12, 0.04);
   for (int v = 0; v < split.depth.height(); ++v) {
     for (int u = 0; u < split.depth.width(); ++u) {
       const Eigen::Vector3d p = perception::PixelToRobotPoint(u, v, split.depth(u, v), split.X_RC, split.intrinsics);
       if (std::abs(p.x() - 0.6) < 0.005 && p.z() > 0.02) split.depth.set(u, v, 0.48f);  // the table through the gap
     }
   }
+  return split;
+}
+
+TEST(GraspPlannerTest, AcceptsAFarCandidateOnTheTouchedSurfaceOnly) {
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  config.touched_point_fallback = false;  // the proposed candidate alone
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  const plants::CameraFrame whole = BoxFrame(0.12, 0.04);
+  const plants::CameraFrame split = SplitBoxFrame();
   const Eigen::Vector2d touched = PixelOf(whole, {0.57, 0.3, 0.03});
   const Eigen::Vector2d uv = PixelOf(whole, {0.63, 0.3, 0.03});
   perception::GraspCandidates candidates;
@@ -304,6 +311,35 @@ TEST(GraspPlannerTest, AcceptsAFarCandidateOnTheTouchedSurfaceOnly) {
                 .Plan(candidates, std::make_shared<const plants::CameraFrame>(whole), Home(), touched)
                 .status,
             GraspPlans::Status::kNoFeasible);
+}
+
+// The network's only candidate lies on the neighbour: the touched point itself is planned.
+TEST(GraspPlannerTest, FallsBackToTheTouchedPointWhenNoProposalIsUsable) {
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  const auto split = std::make_shared<const plants::CameraFrame>(SplitBoxFrame());
+  const Eigen::Vector2d touched = PixelOf(*split, {0.57, 0.3, 0.03});
+  const Eigen::Vector2d neighbour = PixelOf(*split, {0.63, 0.3, 0.03});
+  perception::GraspCandidates candidates;
+  candidates.suction.push_back({true, neighbour.x(), neighbour.y(), 0.9});
+  const GraspPlans plans = planner.Plan(candidates, split, Home(), touched);
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  ASSERT_EQ(plans.plans.size(), 1u);
+  EXPECT_EQ(plans.plans.front().candidate, -1);
+  EXPECT_EQ(plans.plans.front().score, 0.0);
+  EXPECT_LT((plans.plans.front().p_RS - Eigen::Vector3d(0.57, 0.3, 0.03)).norm(), 0.002);
+  ASSERT_EQ(plans.rejected.size(), 1u);
+  EXPECT_NE(plans.rejected.front().find("not on the touched surface"), std::string::npos);
+  // A proposal at the touched pixel is not planned twice; without a touch there is no fallback.
+  candidates.suction.push_back({true, touched.x() + 1.0, touched.y(), 0.5});
+  const GraspPlans proposed = planner.Plan(candidates, split, Home(), touched);
+  ASSERT_EQ(proposed.plans.size(), 1u);
+  EXPECT_EQ(proposed.plans.front().candidate, 1);
+  candidates.suction.pop_back();
+  const GraspPlans untouched = planner.Plan(candidates, split, Home());
+  ASSERT_EQ(untouched.plans.size(), 1u);
+  EXPECT_EQ(untouched.plans.front().candidate, 0);
 }
 
 // With the floor's height known, a candidate on it (beside the box) is refused, the box top is not.

@@ -609,7 +609,42 @@ int GraspPlanner::CountRimMisses(const GraspPoseResult& solved, double radius, c
 
 bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame,
                               GraspPlan* plan, std::string* why) const {
-  const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, free_yaw, /*symmetric_yaw=*/!free_yaw);
+  GraspPlan first = *plan;
+  bool solved = false;
+  if (FinishPlanAtYaw(q, free_yaw, frame, &first, &solved, why)) {
+    *plan = std::move(first);
+    return true;
+  }
+  if (!free_yaw || !solved) return false;
+  // The IK's yaw (nearest the arm's) reaches the pose, but its approach or the seen scene refuses
+  // it (fingers or camera in a housing's cavity wall, on a neighbour): a pad does not care
+  // about its yaw, so the other yaw samples are tried, nearest first.
+  const int n = std::max(1, motion_->options().free_yaw_samples);
+  for (int step = 1; 2 * step <= n; ++step) {
+    for (const int sign : {1, -1}) {
+      if (sign < 0 && 2 * step == n) continue;  // the half turn once
+      GraspPlan turned = first;
+      const Eigen::Matrix3d yaw = Eigen::AngleAxisd(sign * 2.0 * M_PI * step / n, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      turned.X_RT_pre.linear() = first.X_RT_pre.linear() * yaw;
+      turned.X_RT.linear() = first.X_RT.linear() * yaw;
+      std::string ignored;
+      bool ik = false;
+      if (FinishPlanAtYaw(q, /*free_yaw=*/false, frame, &turned, &ik, &ignored)) {
+        *plan = std::move(turned);
+        return true;
+      }
+    }
+  }
+  *why += " (and at the other " + std::to_string(n - 1) + " yaws)";
+  return false;
+}
+
+bool GraspPlanner::FinishPlanAtYaw(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame,
+                                   GraspPlan* plan, bool* solved, std::string* why) const {
+  // A fixed yaw for the pad (the retries of FinishPlan) is exact; the jaw may turn half a turn.
+  const bool symmetric_yaw = !free_yaw && plan->tool != GraspTool::kSuction;
+  const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, free_yaw, symmetric_yaw);
+  *solved = pre.ok;
   if (!pre.ok) {
     *why = "pre-grasp pose: " + pre.reason;
     return false;

@@ -188,7 +188,8 @@ struct GraspPlannerConfig {
 /// for the pad, half-turn symmetry for the jaw) at the pre-grasp pose and a collision-checked
 /// straight approach, both also checked against the parts the depth image shows. Candidates on
 /// the bin floor, or off the touched part (roi_center: too far and not on the touched surface),
-/// are refused. Refused candidates are listed with the reason. Computed on demand and
+/// are refused; the touched pixel itself is planned last (touched_point_fallback). Refused
+/// candidates are listed with the reason. Computed on demand and
 /// cached until an input changes: the sequencer evaluates it once per capture. A frame with an
 /// empty depth image (a dropped frame) gives kNoFrame, never an exception.
 class GraspPlanner final : public systems::LeafSystem {
@@ -221,8 +222,13 @@ class GraspPlanner final : public systems::LeafSystem {
   std::optional<GraspPlan> PlanJawOpening(const perception::GraspCandidate& c, int index, const GraspPoseResult& solved,
                                           double theta, double opening, const plants::CameraFrame& frame,
                                           const motion::Vector6d& q, std::string* why) const;
+  /// IK at the pre-grasp pose, the approach and the scene check; with free_yaw, when the IK's
+  /// yaw fails after the IK, the other yaws in turn.
   bool FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame, GraspPlan* plan,
                   std::string* why) const;
+  /// FinishPlan at the plan's yaw (or the IK's, with free_yaw); `solved`: the IK succeeded.
+  bool FinishPlanAtYaw(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame, GraspPlan* plan,
+                       bool* solved, std::string* why) const;
   /// The tool's clearance from the seen scene on the way from q (the arm now) to q_pre, there,
   /// and along the approach (the last `unchecked` metres excluded, where the pad meets the part).
   bool SceneClear(const GraspPlan& plan, const motion::Vector6d& q, const plants::CameraFrame& frame,

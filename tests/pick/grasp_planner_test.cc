@@ -71,6 +71,36 @@ TEST(GraspPlannerTest, PlansASuctionPickOnTheBoxTop) {
   EXPECT_LT((end.translation() - plan.X_RT.translation()).norm(), 1e-6);
 }
 
+// A post standing where the fingers (45 mm beside the pad, 10 mm above its lip) would be at the
+// yaw the IK prefers: the pad turns about its axis until the fingers are clear.
+TEST(GraspPlannerTest, APadTurnsItsYawToKeepTheFingersOffANeighbour) {
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  const plants::CameraFrame box = BoxFrame(0.1, 0.06);
+  const Eigen::Vector2d uv = PixelOf(box, {0.6, 0.3, 0.03});
+  perception::GraspCandidates candidates;
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans free = planner.Plan(candidates, std::make_shared<const plants::CameraFrame>(box), Home());
+  ASSERT_TRUE(free.ok()) << free.message;
+  const Eigen::Vector3d fingers = free.plans.front().X_RT * Eigen::Vector3d(-0.045, 0.0, -0.01);
+  plants::CameraFrame blocked = box;
+  for (int v = 0; v < blocked.depth.height(); ++v) {
+    for (int u = 0; u < blocked.depth.width(); ++u) {
+      const Eigen::Vector3d ray = blocked.X_RC.linear() * blocked.intrinsics.RayAtUnitDepth(u, v);
+      const Eigen::Vector3d o = blocked.X_RC.translation();
+      const Eigen::Vector3d p = o + (0.09 - o.z()) / ray.z() * ray;  // a 90 mm high post top
+      if ((p - fingers).head<2>().norm() < 0.015) blocked.depth.set(u, v, static_cast<float>((0.09 - o.z()) / ray.z()));
+    }
+  }
+  const GraspPlans turned = planner.Plan(candidates, std::make_shared<const plants::CameraFrame>(blocked), Home());
+  ASSERT_TRUE(turned.ok()) << turned.message;
+  const GraspPlan& plan = turned.plans.front();
+  EXPECT_LT((plan.p_RS - Eigen::Vector3d(0.6, 0.3, 0.03)).norm(), 0.002);  // the same spot
+  const Eigen::Vector3d moved = plan.X_RT * Eigen::Vector3d(-0.045, 0.0, -0.01);
+  EXPECT_GT((moved - fingers).head<2>().norm(), 0.02);  // the fingers went elsewhere
+}
+
 // A housing lying open side up, seen from 0.45 m: its 72 x 34 mm cavity floor 6 mm above the
 // table (long side along R's x), 3 mm walls up to 30 mm, which the camera loses (a D435's
 // stereo fails at such jumps: no depth over the walls and a pixel either side), the table

@@ -150,7 +150,8 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
 
   const YAML::Node seq = root["sequencer"];
   r.Keys(seq, "sequencer", {"max_attempts", "max_touches", "max_captures", "touch_timeout", "seal_timeout",
-                            "jaw_close_timeout", "jaw_settle_time", "jaw_loss_time", "settle_time", "release_time"});
+                            "jaw_close_timeout", "jaw_settle_time", "jaw_loss_time", "settle_time", "release_time",
+                            "recapture_after_drop"});
   r.Get(seq, "max_attempts", "sequencer", &c.sequencer.max_attempts);
   r.Get(seq, "max_touches", "sequencer", &c.sequencer.max_touches);
   r.Get(seq, "max_captures", "sequencer", &c.sequencer.max_captures);
@@ -161,6 +162,7 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(seq, "jaw_loss_time", "sequencer", &c.sequencer.jaw_loss_time);
   r.Get(seq, "settle_time", "sequencer", &c.sequencer.settle_time);
   r.Get(seq, "release_time", "sequencer", &c.sequencer.release_time);
+  r.Get(seq, "recapture_after_drop", "sequencer", &c.sequencer.recapture_after_drop);
 
   const YAML::Node op = root["operator"];
   r.Keys(op, "operator", {"target", "placement_sigma_m", "tracker_sigma_m", "tracker_sigma_per_m", "reaction_time_s",

@@ -433,6 +433,18 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     case PickPhase::kTransfer: {
       const bool lifting = out.phase == PickPhase::kLift;
       if (lost_for(plan().tool == GraspTool::kSuction ? 0.0 : config_.jaw_loss_time)) {
+        if (lifting && config_.recapture_after_drop && out.attempts < config_.max_attempts &&
+            out.captures < config_.max_captures) {
+          // Let go, finish the lift (the move to the view pose waits for it) and look again.
+          s->attempt_failure = PickCause::kDroppedInLift;
+          s->attempt_message = "the gripper lost the part while lifting";
+          s->gripper.activate_module = false;
+          s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
+          s->view_requested = false;
+          s->lost_since = NAN;
+          enter(PickPhase::kMoveToView, 30.0);
+          return;
+        }
         finish(false, lifting ? PickCause::kDroppedInLift : PickCause::kDroppedInTransfer,
                std::string("the gripper lost the part while ") + (lifting ? "lifting" : "moving to the place pose"));
         return;

@@ -24,7 +24,7 @@ TEST(PickSimulationConfigTest, ReadsEverySection) {
       "gripper: {policy: jaw-only, pad: S, jaw_force_n: 7}\n"
       "poses: {view_height: 0.4, place: [0.2, 0.5, 0.1]}\n"
       "motion: {joint_limits: thesis_table_4_1, transfer_speed: 0.8}\n"
-      "sequencer: {max_attempts: 2}\n"
+      "sequencer: {max_attempts: 2, recapture_after_drop: false}\n"
       "operator: {target: random, placement_sigma_m: 0.002}\n"
       "faults: {camera_drop: 0.1, pen_dropout: 0.2, vacuum_leak: 0.05}\n"
       "trial: {timeout_s: 20}\n",
@@ -45,6 +45,7 @@ TEST(PickSimulationConfigTest, ReadsEverySection) {
   EXPECT_EQ(c.joint_limits, "thesis_table_4_1");
   EXPECT_DOUBLE_EQ(c.sequencer.transfer_speed, 0.8);
   EXPECT_EQ(c.sequencer.max_attempts, 2);
+  EXPECT_FALSE(c.sequencer.recapture_after_drop);
   EXPECT_EQ(c.pen_operator.policy, tracepen::TargetPolicy::kRandom);
   EXPECT_DOUBLE_EQ(c.faults.camera.drop_probability, 0.1);
   EXPECT_DOUBLE_EQ(c.faults.pen_dropout_probability, 0.2);

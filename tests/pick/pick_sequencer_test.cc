@@ -211,6 +211,7 @@ TEST(PickSequencerTest, TheJawLiftsOnlyASettledGripAndAFlickerIsNotADrop) {
   PickSequencerConfig config = Config();
   config.jaw_settle_time = 0.05;
   config.jaw_loss_time = 0.02;
+  config.recapture_after_drop = false;  // a drop ends the cycle (the recapture: below)
   Rig rig(config);
   double t = 0.0;
   DriveToTheApproach(&rig, &t, GraspTool::kJaw);
@@ -260,6 +261,56 @@ TEST(PickSequencerTest, TheJawLiftsOnlyASettledGripAndAFlickerIsNotADrop) {
   rig.StepAt(t = dropped + 0.02);
   ASSERT_TRUE(rig.outcome().done);
   EXPECT_EQ(rig.outcome().cause, PickCause::kDroppedInLift);
+}
+
+// A pad that loses the part while lifting lets go, goes back to the view pose, captures and
+// plans again, and tries the new plan; with no attempt left, the drop ends the cycle.
+TEST(PickSequencerTest, APartDroppedWhileLiftingIsLookedAtAgain) {
+  for (const int max_attempts : {2, 1}) {
+    SCOPED_TRACE(max_attempts);
+    PickSequencerConfig config = Config();
+    config.max_attempts = max_attempts;
+    Rig rig(config);
+    double t = 0.0;
+    DriveToTheApproach(&rig, &t);
+    plants::GripperState sealed;
+    sealed.sealed = true;
+    rig.h.Fix(plants::port_names::kGripperState, sealed);
+    rig.StepAt(t += 0.002);  // sealed on the way down: brakes
+    FinishMotion(&rig);
+    rig.StepAt(t += 0.002);  // -> grip
+    rig.StepAt(t += 0.002);  // sealed: -> lift
+    ASSERT_EQ(rig.outcome().phase, PickPhase::kLift) << rig.outcome().message;
+    JointMotionStatus moving;
+    moving.sequence = rig.h.Eval<JointMotionRequest>("motion_request").sequence;
+    moving.state = JointMotionStatus::State::kMoving;
+    moving.start_time = t;
+    moving.duration = 1.0;
+    rig.h.Fix("motion_status", moving);
+    rig.h.Fix(plants::port_names::kGripperState, plants::GripperState{});  // the seal is gone
+    rig.StepAt(t += 0.002);
+    if (max_attempts == 1) {
+      ASSERT_TRUE(rig.outcome().done);
+      EXPECT_EQ(rig.outcome().cause, PickCause::kDroppedInLift);
+      continue;
+    }
+    ASSERT_FALSE(rig.outcome().done) << rig.outcome().message;
+    EXPECT_EQ(rig.outcome().phase, PickPhase::kMoveToView);
+    EXPECT_FALSE(rig.h.Eval<plants::GripperCommand>(plants::port_names::kGripperCommand).activate_module);
+    const std::int64_t lift = rig.h.Eval<JointMotionRequest>("motion_request").sequence;
+    rig.StepAt(t += 0.002);  // the lift goes on: no view motion yet
+    EXPECT_EQ(rig.h.Eval<JointMotionRequest>("motion_request").sequence, lift);
+    FinishMotion(&rig);
+    rig.StepAt(t += 0.002);  // the view motion
+    EXPECT_GT(rig.h.Eval<JointMotionRequest>("motion_request").sequence, lift);
+    FinishMotion(&rig);
+    rig.StepAt(t += 0.002);  // -> settle
+    rig.StepAt(t += 1.0);    // -> capture
+    rig.StepAt(t += 0.2);    // the second capture's plans: the next attempt
+    EXPECT_EQ(rig.outcome().phase, PickPhase::kMoveToPreGrasp) << rig.outcome().message;
+    EXPECT_EQ(rig.outcome().captures, 2);
+    EXPECT_EQ(rig.outcome().attempts, 2);
+  }
 }
 
 TEST(PickSequencerTest, EveryCauseHasAName) {

@@ -116,6 +116,16 @@ void FinishMotion(Rig* rig) {
   rig->h.Fix("motion_status", done);
 }
 
+// The latest motion request started at t and runs for another second.
+void StillMoving(Rig* rig, double t) {
+  JointMotionStatus moving;
+  moving.sequence = rig->h.Eval<JointMotionRequest>("motion_request").sequence;
+  moving.state = JointMotionStatus::State::kMoving;
+  moving.start_time = t;
+  moving.duration = 1.0;
+  rig->h.Fix("motion_status", moving);
+}
+
 // Drives the rig through touch, view, settle and capture to the approach of a suction (or jaw)
 // plan whose pre-grasp pose is home and whose approach moves joint 1 by 0.05 rad in 10 samples.
 void DriveToTheApproach(Rig* rig, double* t, GraspTool tool = GraspTool::kSuction) {
@@ -240,12 +250,7 @@ TEST(PickSequencerTest, TheJawLiftsOnlyASettledGripAndAFlickerIsNotADrop) {
   rig.StepAt(t = again + 0.05);
   ASSERT_EQ(rig.outcome().phase, PickPhase::kLift);
   // Lifting: a report missing for 10 ms is no drop; missing for 20 ms is.
-  JointMotionStatus moving;
-  moving.sequence = rig.h.Eval<JointMotionRequest>("motion_request").sequence;
-  moving.state = JointMotionStatus::State::kMoving;
-  moving.start_time = t;
-  moving.duration = 1.0;
-  rig.h.Fix("motion_status", moving);
+  StillMoving(&rig, t);
   rig.h.Fix(plants::port_names::kGripperState, flicker);
   const double lost = t += 0.002;
   rig.StepAt(lost);
@@ -281,12 +286,7 @@ TEST(PickSequencerTest, APartDroppedWhileLiftingIsLookedAtAgain) {
     rig.StepAt(t += 0.002);  // -> grip
     rig.StepAt(t += 0.002);  // sealed: -> lift
     ASSERT_EQ(rig.outcome().phase, PickPhase::kLift) << rig.outcome().message;
-    JointMotionStatus moving;
-    moving.sequence = rig.h.Eval<JointMotionRequest>("motion_request").sequence;
-    moving.state = JointMotionStatus::State::kMoving;
-    moving.start_time = t;
-    moving.duration = 1.0;
-    rig.h.Fix("motion_status", moving);
+    StillMoving(&rig, t);
     rig.h.Fix(plants::port_names::kGripperState, plants::GripperState{});  // the seal is gone
     rig.StepAt(t += 0.002);
     if (max_attempts == 1) {

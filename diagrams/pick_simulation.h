@@ -37,13 +37,14 @@ struct PickTrialArtifacts {
 /// Bullet plant with a simulated operator, one trial per seed.
 ///
 /// Trial i runs scene i (scene_pool 0) or scene (i mod scene_pool) — a bin of parts_per_bin
-/// parts settled from seed DeriveSeed(base_seed, scene index) — with the operator, depth noise and faults drawn from the
-/// trial's seed, so a trial is a pure function of (base seed, i): the same on any thread count,
-/// alone (--trial I) or in a run. The outcome comes from the sequencer; the ground truth then
-/// decides: the touched part must lie at the place point (else wrong_part / not_placed).
+/// parts settled from seed DeriveSeed(base_seed, scene index) — with the operator, depth noise
+/// and faults drawn from the trial's seed, so a trial is a pure function of (base seed, i): the
+/// same on any thread count, alone (--trial I) or in a run. The outcome comes from the sequencer;
+/// the ground truth then decides: the touched part must lie at the place point (else wrong_part /
+/// not_placed).
 ///
-/// Thread-safe: RunTrial is const; pooled scenes are settled once on first use and shared; the motion
-/// planner and the FCN predictor are shared by every trial.
+/// Thread-safe: RunTrial is const; pooled scenes are settled once on first use and shared; the
+/// motion planner and the FCN predictor are shared by every trial.
 class PickSimulation {
  public:
   /// Loads the models and builds the cell. Throws std::runtime_error / std::invalid_argument for

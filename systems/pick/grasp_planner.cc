@@ -254,6 +254,17 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
     }
     return "";
   };
+  // A suction candidate with its pad fit. The pad's point is the fitted one: refused before any
+  // IK when it is off the part.
+  const auto plan_suction = [&](const perception::SuctionCandidate& c, int index, const std::optional<PadFit>& fit,
+                                const std::string& no_fit, std::string* why) -> std::optional<GraspPlan> {
+    if (!fit) {
+      *why = no_fit;
+      return std::nullopt;
+    }
+    if (!(*why = off_roi(fit->solved.p_RT, fit->u, fit->v)).empty()) return std::nullopt;
+    return PlanSuction(c, index, *fit, *frame, q, why);
+  };
   for (const Option& option : options) {
     if (static_cast<int>(result.plans.size()) >= config_.max_plans) break;
     std::string why;
@@ -262,11 +273,8 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
       plan = PlanJaw(candidates.grasp[option.index], option.index, *frame, q, &why);
       // The jaw's surface point is known only once solved.
       if (plan && !(why = off_roi(plan->p_RS, plan->u, plan->v)).empty()) plan.reset();
-    } else if (!fits[option.index]) {
-      why = fit_why[option.index];
-    } else if ((why = off_roi(fits[option.index]->solved.p_RT, fits[option.index]->u, fits[option.index]->v)).empty()) {
-      // The pad's point is the fitted one: refused before any IK when it is off the part.
-      plan = PlanSuction(candidates.suction[option.index], option.index, *fits[option.index], *frame, q, &why);
+    } else {
+      plan = plan_suction(candidates.suction[option.index], option.index, fits[option.index], fit_why[option.index], &why);
     }
     if (plan) {
       plan->score = option.score;
@@ -287,12 +295,9 @@ GraspPlans GraspPlanner::Plan(const perception::GraspCandidates& candidates,
       proposed = proposed || (c.found && std::hypot(c.u - touched.u, c.v - touched.v) <= 2.0);
     }
     if (!proposed) {
-      std::string why;
-      std::optional<GraspPlan> plan;
-      const std::optional<PadFit> fit = FitPad(touched, *frame, &why);
-      if (fit && (why = off_roi(fit->solved.p_RT, fit->u, fit->v)).empty()) {
-        plan = PlanSuction(touched, -1, *fit, *frame, q, &why);
-      }
+      std::string no_fit, why;
+      const std::optional<PadFit> fit = FitPad(touched, *frame, &no_fit);
+      std::optional<GraspPlan> plan = plan_suction(touched, -1, fit, no_fit, &why);
       if (plan) {
         plan->score = 0.0;
         result.plans.push_back(std::move(*plan));

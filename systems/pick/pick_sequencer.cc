@@ -219,6 +219,13 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     if (std::isnan(s->lost_since)) s->lost_since = t;
     return t - s->lost_since >= duration - 1e-9;
   };
+  // The plan's jaw opening in the gripper's whole millimetres (table 4.2: 0-40 mm).
+  auto jaw_opening_mm = [&] { return std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40); };
+  // Vacuum off and the jaw open: whatever the gripper held is let go.
+  auto let_go = [&] {
+    s->gripper.activate_module = false;
+    s->gripper.distance_mm = jaw_opening_mm();
+  };
   // Try plan i: gripper set for it, joint path to its pre-grasp pose.
   auto start_attempt = [&](int i) -> bool {
     while (out.plans && i < static_cast<int>(out.plans->plans.size()) && out.attempts < config_.max_attempts) {
@@ -231,7 +238,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         s->gripper.distance_mm = 0;  // fingers together: the smallest footprint beside the pad
       } else {
         s->gripper.outside_grip = true;
-        s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
+        s->gripper.distance_mm = jaw_opening_mm();
         s->gripper.speed_mm_s = config_.jaw_speed_mm_s;
         s->gripper.force_n = config_.jaw_force_n;
       }
@@ -252,8 +259,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
   auto attempt_failed = [&](PickCause cause, std::string message) {
     s->attempt_failure = cause;
     s->attempt_message = std::move(message);
-    s->gripper.activate_module = false;
-    s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
+    let_go();
     request_motion(Reversed(plan().approach), true, config_.approach_speed);
     enter(PickPhase::kRetreat, 30.0);
   };
@@ -438,10 +444,9 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
           // Let go, finish the lift (the move to the view pose waits for it) and look again.
           s->attempt_failure = PickCause::kDroppedInLift;
           s->attempt_message = "the gripper lost the part while lifting";
-          s->gripper.activate_module = false;
-          s->gripper.distance_mm = std::clamp(static_cast<int>(std::ceil(plan().jaw_opening_m * 1000.0)), 0, 40);
+          let_go();
           s->view_requested = false;
-          s->lost_since = NAN;
+          s->lost_since = NAN;  // the next lift's loss timer starts afresh
           enter(PickPhase::kMoveToView, 30.0);
           return;
         }

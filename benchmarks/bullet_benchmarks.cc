@@ -78,6 +78,23 @@ void BM_PlantControlPeriod(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantControlPeriod)->Arg(20)->Unit(benchmark::kMicrosecond);
 
+// One settled bin of the default scenario (6 parts from the default catalogue, a new seed each
+// iteration), as `tracepick simulate` settles one per trial: drops, settling, waiting for sleep.
+void BM_GenerateBinScene(benchmark::State& state) {
+  const auto catalogue = parts::PartCatalogue::LoadDefault();
+  bullet::BinSceneOptions options;
+  options.num_parts = static_cast<int>(state.range(0));
+  int asleep = 0, parts = 0;
+  for (auto _ : state) {
+    ++options.seed;
+    const bullet::Scene scene = bullet::GenerateBinScene(catalogue, options);
+    for (const bullet::PartInstance& p : scene.parts) asleep += p.asleep;
+    parts += static_cast<int>(scene.parts.size());
+  }
+  state.counters["asleep_fraction"] = parts > 0 ? static_cast<double>(asleep) / parts : 0.0;
+}
+BENCHMARK(BM_GenerateBinScene)->Arg(6)->Iterations(12)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -119,7 +119,10 @@ struct CellWorld::Impl {
   btMultiBodyConstraintSolver solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
+  RobotMode robot_mode = RobotMode::kSimulated;
+  bool robot_fixed = false;  // kFixedObstacle, once construction has posed the robot
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btCollisionObject>> robot_obstacles;  // kFixedObstacle: per link shape
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // motors and limits
   std::vector<btMultiBodyJointMotor*> motors;                       // per Bullet link
   // Self-locking jaw drive: per finger, a limit constraint that keeps the finger between its drive
@@ -165,7 +168,8 @@ struct CellWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyPoint2Point>> attachment;
   btVector3 pivots_A[3], pivots_B[3];  // in the pad link frame K and the part frame P
 
-  Impl(CellConfig c) : config(std::move(c)), robot(LoadRobot(config)), arm(BuildMultiBody(robot, Source())) {}
+  Impl(CellConfig c, RobotMode mode)
+      : config(std::move(c)), robot(LoadRobot(config)), arm(BuildMultiBody(robot, Source())), robot_mode(mode) {}
 
   static motion::RobotModel LoadRobot(CellConfig& c) {
     if (c.urdf_path.empty()) c.urdf_path = motion::FindModelFile("ur10/ur10.urdf");
@@ -177,6 +181,9 @@ struct CellWorld::Impl {
   const btMultiBody& mb() const { return *arm.body; }
 
   void Build();
+  void AddRobotDynamics();
+  void AddRobotObstacles();
+  void RequireSimulatedRobot(const std::string& what) const;
   void BuildStatic();
   void AddPartBody(Part* part);
   void UpdateColliders();
@@ -217,28 +224,6 @@ void CellWorld::Impl::Build() {
   // Static and sleeping bodies keep their AABBs: a settled bin then costs (almost) nothing.
   world->setForceUpdateAllAabbs(false);
 
-  // Arm and gripper.
-  world->addMultiBody(arm.body.get());
-  for (int b = 0; b <= mb().getNumLinks(); ++b) {
-    if (!arm.link_shapes[b]) continue;
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(arm.body.get(), b - 1);
-    collider->setCollisionShape(arm.link_shapes[b].get());
-    collider->setWorldTransform(ToBt(arm.CalcBulletLinkPose(b - 1)));
-    collider->setFriction(1.0);
-    collider->setUserIndex(static_cast<int>(BodyKind::kRobot));
-    const bool is_base = b == 0;
-    world->addCollisionObject(collider.get(), is_base ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
-                              is_base ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
-                                      : int(btBroadphaseProxy::AllFilter));
-    if (is_base) {
-      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-      mb().setBaseCollider(collider.get());
-    } else {
-      mb().getLink(b - 1).m_collider = collider.get();
-    }
-    colliders.push_back(std::move(collider));
-  }
-
   // Which Bullet links are the arm joints and the fingers.
   int arm_found = 0;
   const std::string left = "finger_left_joint", right = "finger_right_joint";
@@ -267,11 +252,43 @@ void CellWorld::Impl::Build() {
   pad_link = arm.frames.at("tcp_s").bullet_link;
   finger_stroke = std::min(arm.joints[finger_links[0]].upper, arm.joints[finger_links[1]].upper);
 
-  // One velocity motor per joint (torque-limited), and limit constraints where limits are finite.
+  if (!(config.gripper.jaw_holding_force >= 0.0) || !std::isfinite(config.gripper.jaw_holding_force)) {
+    throw std::invalid_argument("CellConfig: gripper.jaw_holding_force " + Fmt(config.gripper.jaw_holding_force) +
+                                " N must be finite and >= 0");
+  }
   motors.assign(arm.joints.size(), nullptr);
+  if (robot_mode == RobotMode::kSimulated) AddRobotDynamics();
+  BuildStatic();
+}
+
+// The arm and gripper as the servoed multibody: link colliders, joint motors and limits.
+void CellWorld::Impl::AddRobotDynamics() {
+  world->addMultiBody(arm.body.get());
+  for (int b = 0; b <= mb().getNumLinks(); ++b) {
+    if (!arm.link_shapes[b]) continue;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(arm.body.get(), b - 1);
+    collider->setCollisionShape(arm.link_shapes[b].get());
+    collider->setWorldTransform(ToBt(arm.CalcBulletLinkPose(b - 1)));
+    collider->setFriction(1.0);
+    collider->setUserIndex(static_cast<int>(BodyKind::kRobot));
+    const bool is_base = b == 0;
+    world->addCollisionObject(collider.get(), is_base ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
+                              is_base ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                                      : int(btBroadphaseProxy::AllFilter));
+    if (is_base) {
+      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      mb().setBaseCollider(collider.get());
+    } else {
+      mb().getLink(b - 1).m_collider = collider.get();
+    }
+    colliders.push_back(std::move(collider));
+  }
+
+
+  // One velocity motor per joint (torque-limited), and limit constraints where limits are finite.
   for (int i = 0; i < static_cast<int>(arm.joints.size()); ++i) {
     const MultiBodyJoint& j = arm.joints[i];
-    const bool finger = j.name == left || j.name == right;
+    const bool finger = i == finger_links[0] || i == finger_links[1];
     std::unique_ptr<btMultiBodyJointMotor> motor;
     if (finger) {
       auto drive = std::make_unique<JawDriveMotor>(arm.body.get(), i);
@@ -291,10 +308,6 @@ void CellWorld::Impl::Build() {
       constraints.push_back(std::move(limit));
     }
   }
-  if (!(config.gripper.jaw_holding_force >= 0.0) || !std::isfinite(config.gripper.jaw_holding_force)) {
-    throw std::invalid_argument("CellConfig: gripper.jaw_holding_force " + Fmt(config.gripper.jaw_holding_force) +
-                                " N must be finite and >= 0");
-  }
   for (int k = 0; k < 2; ++k) {
     if (auto* col = mb().getLink(finger_links[k]).m_collider) col->setFriction(config.gripper.finger_friction);
     const int i = finger_links[k];
@@ -304,7 +317,29 @@ void CellWorld::Impl::Build() {
     world->addMultiBodyConstraint(lock.get());
     constraints.push_back(std::move(lock));
   }
-  BuildStatic();
+}
+
+// The robot at its current pose as static collision objects (RobotMode::kFixedObstacle). Asleep
+// like the bin: tested against awake parts only.
+void CellWorld::Impl::AddRobotObstacles() {
+  for (int b = 0; b <= mb().getNumLinks(); ++b) {
+    if (!arm.link_shapes[b]) continue;
+    auto obstacle = std::make_unique<btCollisionObject>();
+    obstacle->setCollisionShape(arm.link_shapes[b].get());
+    obstacle->setWorldTransform(ToBt(arm.CalcBulletLinkPose(b - 1)));
+    obstacle->setFriction(1.0);
+    obstacle->setUserIndex(static_cast<int>(BodyKind::kRobot));
+    obstacle->setCollisionFlags(obstacle->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    obstacle->setActivationState(ISLAND_SLEEPING);
+    world->addCollisionObject(obstacle.get(), int(btBroadphaseProxy::StaticFilter),
+                              int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter));
+    robot_obstacles.push_back(std::move(obstacle));
+  }
+  robot_fixed = true;
+}
+
+void CellWorld::Impl::RequireSimulatedRobot(const std::string& what) const {
+  if (robot_fixed) throw std::logic_error("CellWorld::" + what + ": the robot is a fixed obstacle in this world (RobotMode::kFixedObstacle)");
 }
 
 void CellWorld::Impl::BuildStatic() {
@@ -402,6 +437,7 @@ void CellWorld::Impl::UpdateColliders() {
 
 // The UR-like servo (and the jaw and vacuum controllers) at the control rate.
 void CellWorld::Impl::ControlUpdate() {
+  if (robot_mode != RobotMode::kSimulated) return;  // no servo, no gripper
   const double dt = config.time_step;
   for (int k = 0; k < kArmJointCount; ++k) {
     const int i = arm_links[k];
@@ -461,6 +497,7 @@ void CellWorld::Impl::UpdateJawLock() {
 }
 
 void CellWorld::Impl::ApplyJawLock() {
+  if (robot_mode != RobotMode::kSimulated) return;
   const double target = JawTarget();
   for (int k = 0; k < 2; ++k) {
     const double s = jaw_lock_q[k];
@@ -587,6 +624,7 @@ void CellWorld::Impl::CheckBreak() {
 }
 
 void CellWorld::Impl::UpdateJawSensors() {
+  if (robot_mode != RobotMode::kSimulated) return;
   const double target = JawTarget();
   double force = 0.0;
   bool stalled = true;
@@ -639,7 +677,8 @@ void CellWorld::Impl::PhysicsStep() {
 
 // ------------------------------------------------------------------ CellWorld
 
-CellWorld::CellWorld(CellConfig config, std::vector<PartInstance> parts) : impl_(std::make_unique<Impl>(std::move(config))) {
+CellWorld::CellWorld(CellConfig config, std::vector<PartInstance> parts, RobotMode robot)
+    : impl_(std::make_unique<Impl>(std::move(config), robot)) {
   impl_->Build();
   for (PartInstance& p : parts) AddPart(std::move(p));
   impl_->q_cmd = impl_->config.initial_q;
@@ -647,6 +686,7 @@ CellWorld::CellWorld(CellConfig config, std::vector<PartInstance> parts) : impl_
   SetJawWidth(impl_->config.initial_jaw_width);
   impl_->gripper_command.distance_mm = static_cast<int>(std::lround(impl_->config.initial_jaw_width * 1e3));
   impl_->ControlUpdate();  // motors hold from the first physics step on
+  if (robot == RobotMode::kFixedObstacle) impl_->AddRobotObstacles();
 }
 
 CellWorld::~CellWorld() {
@@ -657,11 +697,13 @@ CellWorld::~CellWorld() {
   for (auto& b : m.static_bodies) m.world->removeRigidBody(b.get());
   for (auto& c : m.constraints) m.world->removeMultiBodyConstraint(c.get());
   for (auto& c : m.colliders) m.world->removeCollisionObject(c.get());
-  m.world->removeMultiBody(m.arm.body.get());
+  for (auto& o : m.robot_obstacles) m.world->removeCollisionObject(o.get());
+  if (m.robot_mode == RobotMode::kSimulated) m.world->removeMultiBody(m.arm.body.get());
   m.world.reset();
 }
 
 const CellConfig& CellWorld::config() const { return impl_->config; }
+RobotMode CellWorld::robot_mode() const { return impl_->robot_mode; }
 double CellWorld::time() const { return impl_->time; }
 int CellWorld::num_parts() const { return static_cast<int>(impl_->parts.size()); }
 
@@ -760,6 +802,7 @@ ArmVector CellWorld::velocity_limits() const {
 }
 
 void CellWorld::SetArmPositions(const ArmVector& q) {
+  impl_->RequireSimulatedRobot("SetArmPositions");
   SetArmCommand(q);
   for (int k = 0; k < kArmJointCount; ++k) {
     impl_->mb().setJointPos(impl_->arm_links[k], impl_->q_cmd[k]);
@@ -769,6 +812,7 @@ void CellWorld::SetArmPositions(const ArmVector& q) {
 }
 
 void CellWorld::SetJawWidth(double width) {
+  impl_->RequireSimulatedRobot("SetJawWidth");
   if (!std::isfinite(width)) throw std::invalid_argument("CellWorld::SetJawWidth: width " + Fmt(width) + " is not finite");
   const double q = std::clamp(width / 2.0, 0.0, impl_->finger_stroke);
   for (int k = 0; k < 2; ++k) {
@@ -794,6 +838,7 @@ plants::GeometryPoses CellWorld::CalcGeometryPoses() const {
 const motion::RobotModel& CellWorld::robot_model() const { return impl_->robot; }
 
 void CellWorld::SetArmCommand(const ArmVector& q, const ArmVector& v_feed_forward) {
+  impl_->RequireSimulatedRobot("SetArmCommand");
   for (int k = 0; k < kArmJointCount; ++k) {
     const std::string& name = impl_->arm.joints[impl_->arm_links[k]].name;
     if (!std::isfinite(q[k])) {
@@ -810,6 +855,7 @@ void CellWorld::SetArmCommand(const ArmVector& q, const ArmVector& v_feed_forwar
 }
 
 void CellWorld::SetGripperCommand(const plants::GripperCommand& command) {
+  impl_->RequireSimulatedRobot("SetGripperCommand");
   command.Validate();
   impl_->gripper_command = command;
 }
@@ -913,6 +959,14 @@ void CellWorld::SetState(const Eigen::VectorXd& state) {
     if (!std::isfinite(state[i])) throw std::invalid_argument("CellWorld::SetState: value " + std::to_string(i) + " is " + Fmt(state[i]));
   }
   const double* x = state.data();
+  if (m.robot_fixed) {
+    // The obstacle does not move: the robot's entries must be the ones it stands at.
+    const Eigen::VectorXd now = GetState();
+    for (int i = kArmQ; i < kSensors; ++i) {
+      if (x[i] != now[i]) m.RequireSimulatedRobot("SetState (value " + std::to_string(i) + " would move the robot)");
+    }
+    if (x[kAttach] >= 0) m.RequireSimulatedRobot("SetState (the state holds a part)");
+  }
   m.time = x[kTime];
   for (int k = 0; k < kArmJointCount; ++k) {
     m.mb().setJointPos(m.arm_links[k], x[kArmQ + k]);

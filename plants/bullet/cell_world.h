@@ -26,6 +26,17 @@ struct PartInstance {
   bool asleep{false};
 };
 
+/// How a CellWorld simulates the robot.
+enum class RobotMode {
+  kSimulated,  ///< the servoed arm and jaw (the plant's world)
+  /// The arm and gripper stand still at config.initial_q (jaw at initial_jaw_width) as fixed
+  /// collision geometry: no servo, no dynamics, no gripper. For settling parts while the robot
+  /// waits (the scene generator): the arm's solver rows cost ~25 µs per step, a third of a
+  /// settling pile's. Commands and moves of the robot, and states with a held part, are refused
+  /// (std::logic_error); its sensors read zero.
+  kFixedObstacle,
+};
+
 /// The simulated cell in Bullet (double precision): the robot from its URDF as a fixed-base
 /// btMultiBody (arm servo, force-limited jaw fingers), the table and bin as static bodies, the
 /// parts as btRigidBody compounds of their collision primitives, and the vacuum pad that attaches
@@ -46,12 +57,14 @@ class CellWorld {
   /// beyond the model (see BuildMultiBody), for missing frames tcp / tcp_s / tcp_c or finger
   /// joints, fewer than 6 arm joints; std::invalid_argument for an invalid part (PartType::
   /// Validate) or a duplicate / non-positive id.
-  explicit CellWorld(CellConfig config = {}, std::vector<PartInstance> parts = {});
+  explicit CellWorld(CellConfig config = {}, std::vector<PartInstance> parts = {},
+                     RobotMode robot = RobotMode::kSimulated);
   ~CellWorld();
   CellWorld(const CellWorld&) = delete;
   CellWorld& operator=(const CellWorld&) = delete;
 
   const CellConfig& config() const;
+  RobotMode robot_mode() const;
   double time() const;  ///< s, simulated time since construction (or as set by SetState)
 
   // ------------------------------------------------------------------- parts
@@ -121,7 +134,8 @@ class CellWorld {
   int state_size() const;
   Eigen::VectorXd GetState() const;
   void GetState(Eigen::VectorXd* state) const;
-  /// Throws std::invalid_argument for a wrong size or a non-finite value (naming the index).
+  /// Throws std::invalid_argument for a wrong size or a non-finite value (naming the index); with
+  /// RobotMode::kFixedObstacle std::logic_error for a state that moves the robot or holds a part.
   void SetState(const Eigen::VectorXd& state);
 
  private:

@@ -85,7 +85,8 @@ Scene GenerateBinScene(const parts::PartCatalogue& catalogue, const BinSceneOpti
     types.push_back(std::move(type));
   }
 
-  CellWorld world(config);
+  // The robot waits at initial_q while the parts fall: a fixed obstacle costs nothing to step.
+  CellWorld world(config, {}, RobotMode::kFixedObstacle);
   RandomGenerator rng(options.seed);
   const Eigen::Isometry3d& X_RB = config.bin.X_RB;
   for (int n = 0; n < options.num_parts; ++n) {
@@ -110,7 +111,7 @@ Scene GenerateBinScene(const parts::PartCatalogue& catalogue, const BinSceneOpti
   if (!config.allow_sleeping || options.num_parts == 0 || !(options.sleep_time > 0.0)) return Collect(world);
   // The parts now rest; from rest (as a plant starts from the scene) a pile falls asleep in
   // about 2 s, while in the dropping world the last bumps keep it awake for seconds more.
-  CellWorld rest(config, Collect(world).parts);
+  CellWorld rest(config, Collect(world).parts, RobotMode::kFixedObstacle);
   WaitForSleep(&rest, options.sleep_time);
   return Collect(rest);
 }

@@ -142,6 +142,47 @@ TEST(CellWorldTest, RejectsBadParts) {
                std::invalid_argument);
 }
 
+// The scene generator's world: the robot is still there for the parts to land on, but it has no
+// servo or gripper, and whatever would move it is refused.
+TEST(CellWorldTest, AFixedObstacleRobotStopsAFallingPartAndRefusesCommands) {
+  // A box dropped onto the forearm's tube (r 50 mm; the URDF's forearm_link collision), which
+  // lies level at initial_q, 0.7 m above the table.
+  CellWorld probe;
+  const Eigen::Isometry3d X_WF = probe.CalcFramePose("forearm_link");
+  const Eigen::Vector3d tube = X_WF * Eigen::Vector3d(-0.28615, 0, 0.049041);
+  ASSERT_LT(std::abs(X_WF.linear().col(0).z()), 0.05);  // the tube's axis is level
+  ASSERT_GT(tube.z(), 0.5);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = tube + Eigen::Vector3d(0, 0, 0.05 + 0.01 + 0.02);  // 2 cm above the tube
+  const auto box = MakeBoxPart({0.08, 0.08, 0.02}, 0.1);
+  for (RobotMode mode : {RobotMode::kSimulated, RobotMode::kFixedObstacle}) {
+    CellWorld world({}, {PartInstance{1, box, X}}, mode);
+    EXPECT_EQ(world.robot_mode(), mode);
+    RunFor(&world, 0.3);
+    // It lies on the tube, in either world.
+    EXPECT_NEAR(world.CalcPartPose(0).translation().z(), tube.z() + 0.06, 0.005) << static_cast<int>(mode);
+  }
+
+  CellWorld world({}, {PartInstance{1, box, X}}, RobotMode::kFixedObstacle);
+  RunFor(&world, 0.3);
+  EXPECT_EQ(world.joint_positions(), world.config().initial_q);  // the part did not push it
+  EXPECT_EQ(world.joint_velocities(), ArmVector::Zero());
+  EXPECT_EQ(world.gripper_state().jaw_force_n, 0.0);
+  const std::string refused = "the robot is a fixed obstacle in this world";
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetArmCommand(world.config().initial_q), std::logic_error, "SetArmCommand: " + refused);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetArmPositions(world.config().initial_q), std::logic_error, refused);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetJawWidth(0.01), std::logic_error, refused);
+  plants::GripperCommand vacuum;
+  vacuum.activate_module = true;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetGripperCommand(vacuum), std::logic_error, "SetGripperCommand: " + refused);
+  // Its own state round-trips; a state that moves the robot does not.
+  Eigen::VectorXd x = world.GetState();
+  world.SetState(x);
+  EXPECT_EQ(world.GetState(), x);
+  x[1] += 0.1;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetState(x), std::logic_error, "value 1 would move the robot");
+}
+
 }  // namespace
 }  // namespace tracepick::bullet
 

@@ -284,7 +284,6 @@ void CellWorld::Impl::AddRobotDynamics() {
     colliders.push_back(std::move(collider));
   }
 
-
   // One velocity motor per joint (torque-limited), and limit constraints where limits are finite.
   for (int i = 0; i < static_cast<int>(arm.joints.size()); ++i) {
     const MultiBodyJoint& j = arm.joints[i];
@@ -319,8 +318,8 @@ void CellWorld::Impl::AddRobotDynamics() {
   }
 }
 
-// The robot at its current pose as static collision objects (RobotMode::kFixedObstacle). Asleep
-// like the bin: tested against awake parts only.
+// The robot at its current pose as static collision objects (RobotMode::kFixedObstacle), friction
+// 1 like the arm's links (the fingers too). Asleep like the bin: tested against awake parts only.
 void CellWorld::Impl::AddRobotObstacles() {
   for (int b = 0; b <= mb().getNumLinks(); ++b) {
     if (!arm.link_shapes[b]) continue;

@@ -37,7 +37,9 @@ struct BinSceneOptions {
 
 /// Drops parts into the bin one after another, each after the previous one has landed (parts
 /// dropped together fly off, DESIGN.md), from seeded random positions over the bin floor and
-/// uniformly random orientations, then lets them settle. The robot stays at config.initial_q.
+/// uniformly random orientations, then lets them settle. The robot stays at config.initial_q,
+/// as fixed collision geometry (RobotMode::kFixedObstacle: a third less time than settling
+/// beside the servoed arm, which does not move either).
 /// Same seed, options, config and catalogue => bit-identical poses (on any thread: each call
 /// builds its own world). Part ids are 1..num_parts in drop order.
 /// Throws std::invalid_argument when a part type cannot fit in the bin (its bounding sphere's

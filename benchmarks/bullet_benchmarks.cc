@@ -1,6 +1,6 @@
 // Bullet plant benchmarks: one physics step of the full cell (UR10 + gripper + bin + N settled
-// parts from the default catalogue), and one plant control period (servo + 2 physics steps).
-// real_time_factor = simulated seconds per wall-clock second.
+// parts from the default catalogue), one plant control period (servo + 2 physics steps), and one
+// settled bin scene (GenerateBinScene). real_time_factor = simulated seconds per wall-clock second.
 #include <map>
 #include <memory>
 #include <vector>
@@ -78,8 +78,9 @@ void BM_PlantControlPeriod(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantControlPeriod)->Arg(20)->Unit(benchmark::kMicrosecond);
 
-// One settled bin of the default scenario (6 parts from the default catalogue, a new seed each
-// iteration), as `tracepick simulate` settles one per trial: drops, settling, waiting for sleep.
+// One settled 6-part bin from the default catalogue (a new seed each iteration), the size
+// `tracepick simulate` settles per trial (it starts the robot at its place pose instead of the
+// default initial_q): drops, settling, waiting for sleep.
 void BM_GenerateBinScene(benchmark::State& state) {
   const auto catalogue = parts::PartCatalogue::LoadDefault();
   bullet::BinSceneOptions options;

@@ -170,6 +170,9 @@ struct CellWorld::Impl {
 
   Impl(CellConfig c, RobotMode mode)
       : config(std::move(c)), robot(LoadRobot(config)), arm(BuildMultiBody(robot, Source())), robot_mode(mode) {}
+  // Takes everything out of the world before the members holding it go, also when the
+  // CellWorld constructor threw half way (its destructor then never runs).
+  ~Impl();
 
   static motion::RobotModel LoadRobot(CellConfig& c) {
     if (c.urdf_path.empty()) c.urdf_path = motion::FindModelFile("ur10/ur10.urdf");
@@ -183,7 +186,7 @@ struct CellWorld::Impl {
   void Build();
   void AddRobotDynamics();
   void AddRobotObstacles();
-  void RequireSimulatedRobot(const std::string& what) const;
+  void RequireSimulatedRobot(const char* what) const;
   void BuildStatic();
   void AddPartBody(Part* part);
   void UpdateColliders();
@@ -337,8 +340,10 @@ void CellWorld::Impl::AddRobotObstacles() {
   robot_fixed = true;
 }
 
-void CellWorld::Impl::RequireSimulatedRobot(const std::string& what) const {
-  if (robot_fixed) throw std::logic_error("CellWorld::" + what + ": the robot is a fixed obstacle in this world (RobotMode::kFixedObstacle)");
+void CellWorld::Impl::RequireSimulatedRobot(const char* what) const {
+  if (robot_fixed) {
+    throw std::logic_error(std::string("CellWorld::") + what + ": the robot is a fixed obstacle in this world (RobotMode::kFixedObstacle)");
+  }
 }
 
 void CellWorld::Impl::BuildStatic() {
@@ -688,18 +693,19 @@ CellWorld::CellWorld(CellConfig config, std::vector<PartInstance> parts, RobotMo
   if (robot == RobotMode::kFixedObstacle) impl_->AddRobotObstacles();
 }
 
-CellWorld::~CellWorld() {
-  Impl& m = *impl_;
-  if (!m.world) return;
-  m.Detach();
-  for (auto& p : m.parts) m.world->removeRigidBody(p.body.get());
-  for (auto& b : m.static_bodies) m.world->removeRigidBody(b.get());
-  for (auto& c : m.constraints) m.world->removeMultiBodyConstraint(c.get());
-  for (auto& c : m.colliders) m.world->removeCollisionObject(c.get());
-  for (auto& o : m.robot_obstacles) m.world->removeCollisionObject(o.get());
-  if (m.robot_mode == RobotMode::kSimulated) m.world->removeMultiBody(m.arm.body.get());
-  m.world.reset();
+CellWorld::Impl::~Impl() {
+  if (!world) return;
+  Detach();
+  for (auto& p : parts) world->removeRigidBody(p.body.get());
+  for (auto& b : static_bodies) world->removeRigidBody(b.get());
+  for (auto& c : constraints) world->removeMultiBodyConstraint(c.get());
+  for (auto& c : colliders) world->removeCollisionObject(c.get());
+  for (auto& o : robot_obstacles) world->removeCollisionObject(o.get());
+  if (robot_mode == RobotMode::kSimulated) world->removeMultiBody(arm.body.get());
+  world.reset();
 }
+
+CellWorld::~CellWorld() = default;
 
 const CellConfig& CellWorld::config() const { return impl_->config; }
 RobotMode CellWorld::robot_mode() const { return impl_->robot_mode; }
@@ -959,12 +965,12 @@ void CellWorld::SetState(const Eigen::VectorXd& state) {
   }
   const double* x = state.data();
   if (m.robot_fixed) {
-    // The obstacle does not move: the robot's entries must be the ones it stands at.
+    // The obstacle does not change: the robot's entries (pose, sensors, attachment, gripper
+    // command, jaw drives) must be the ones it has.
     const Eigen::VectorXd now = GetState();
-    for (int i = kArmQ; i < kSensors; ++i) {
-      if (x[i] != now[i]) m.RequireSimulatedRobot("SetState (value " + std::to_string(i) + " would move the robot)");
+    for (int i = kArmQ; i < kPartsBegin; ++i) {
+      if (x[i] != now[i]) m.RequireSimulatedRobot(("SetState (value " + std::to_string(i) + " would change the robot)").c_str());
     }
-    if (x[kAttach] >= 0) m.RequireSimulatedRobot("SetState (the state holds a part)");
   }
   m.time = x[kTime];
   for (int k = 0; k < kArmJointCount; ++k) {

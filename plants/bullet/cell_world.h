@@ -30,15 +30,17 @@ struct PartInstance {
 enum class RobotMode {
   kSimulated,  ///< the servoed arm and jaw (the plant's world)
   /// The arm and gripper stand still at config.initial_q (jaw at initial_jaw_width) as fixed
-  /// collision geometry: no servo, no dynamics, no gripper. For settling parts while the robot
-  /// waits (the scene generator): the arm's solver rows cost ~25 µs per step, a third of a
-  /// settling pile's. Commands and moves of the robot, and states with a held part, are refused
-  /// (std::logic_error); its sensors read zero.
+  /// collision geometry (friction 1, the fingers too): no servo, no dynamics, no gripper. For
+  /// settling parts while the robot waits (the scene generator): the servoed arm costs ~25 µs per
+  /// physics step even standing still, a third of a settling pile's step. Commands and moves of
+  /// the robot, and states that would change it (pose, gripper command, sensors, a held part),
+  /// are refused (std::logic_error); jaw force, object detection and vacuum read zero, joint
+  /// positions and jaw width the fixed pose.
   kFixedObstacle,
 };
 
 /// The simulated cell in Bullet (double precision): the robot from its URDF as a fixed-base
-/// btMultiBody (arm servo, force-limited jaw fingers), the table and bin as static bodies, the
+/// btMultiBody (arm servo, force-limited jaw fingers; RobotMode::kSimulated), the table and bin as static bodies, the
 /// parts as btRigidBody compounds of their collision primitives, and the vacuum pad that attaches
 /// a part with a constraint after a geometric seal test. W = the robot base frame R.
 ///
@@ -56,7 +58,8 @@ class CellWorld {
   /// builds the world. Throws std::runtime_error naming the URDF for what the physics needs
   /// beyond the model (see BuildMultiBody), for missing frames tcp / tcp_s / tcp_c or finger
   /// joints, fewer than 6 arm joints; std::invalid_argument for an invalid part (PartType::
-  /// Validate) or a duplicate / non-positive id.
+  /// Validate) or a duplicate / non-positive id. `robot`: see RobotMode (the robot is posed at
+  /// config.initial_q either way).
   explicit CellWorld(CellConfig config = {}, std::vector<PartInstance> parts = {},
                      RobotMode robot = RobotMode::kSimulated);
   ~CellWorld();

@@ -168,6 +168,7 @@ TEST(CellWorldTest, AFixedObstacleRobotStopsAFallingPartAndRefusesCommands) {
   EXPECT_EQ(world.joint_positions(), world.config().initial_q);  // the part did not push it
   EXPECT_EQ(world.joint_velocities(), ArmVector::Zero());
   EXPECT_EQ(world.gripper_state().jaw_force_n, 0.0);
+  EXPECT_NEAR(world.gripper_state().jaw_width_m, world.config().initial_jaw_width, 1e-12);
   const std::string refused = "the robot is a fixed obstacle in this world";
   TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetArmCommand(world.config().initial_q), std::logic_error, "SetArmCommand: " + refused);
   TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetArmPositions(world.config().initial_q), std::logic_error, refused);
@@ -175,12 +176,23 @@ TEST(CellWorldTest, AFixedObstacleRobotStopsAFallingPartAndRefusesCommands) {
   plants::GripperCommand vacuum;
   vacuum.activate_module = true;
   TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetGripperCommand(vacuum), std::logic_error, "SetGripperCommand: " + refused);
-  // Its own state round-trips; a state that moves the robot does not.
-  Eigen::VectorXd x = world.GetState();
+  // Its own state round-trips; a state that changes the robot does not, and changes nothing.
+  const Eigen::VectorXd x = world.GetState();
   world.SetState(x);
   EXPECT_EQ(world.GetState(), x);
-  x[1] += 0.1;
-  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetState(x), std::logic_error, "value 1 would move the robot");
+  Eigen::VectorXd moved = x;
+  moved[1] += 0.1;  // the first arm joint
+  TRACEPICK_EXPECT_THROWS_MESSAGE(world.SetState(moved), std::logic_error, "value 1 would change the robot");
+  // The same world stepped in simulated mode differs in the robot's entries (the jaw drives, a
+  // command, sensors): none of them is taken either.
+  CellWorld simulated({}, {PartInstance{1, box, X}});
+  simulated.SetGripperCommand(vacuum);
+  RunFor(&simulated, 0.3);
+  Eigen::VectorXd other = simulated.GetState();
+  other.head(1) = x.head(1);
+  other.segment(1, 16) = x.segment(1, 16);  // arm and finger q, v as in the fixed world
+  EXPECT_THROW(world.SetState(other), std::logic_error);
+  EXPECT_EQ(world.GetState(), x);
 }
 
 }  // namespace

@@ -348,8 +348,8 @@ TrialLog::TrialLog(const std::filesystem::path& dir, const std::string& policy, 
       if (error) throw std::runtime_error("cannot truncate " + path_.string() + ": " + error.message());
       dropped_truncated_line_ = true;
     }
-    records_ = std::move(log.records);
-    for (const auto& r : records_) trials_.insert(r.trial);
+    resumed_ = std::move(log.records);
+    for (const auto& r : resumed_) MarkDone(r.trial);
   }
   file_ = std::fopen(path_.c_str(), "ab");
   if (file_ == nullptr) throw std::runtime_error("cannot open " + path_.string() + " for appending: " + std::strerror(errno));
@@ -377,7 +377,18 @@ void TrialLog::CheckBelongs(const PickTrialRecord& r, const std::string& where) 
 
 bool TrialLog::Contains(std::int64_t trial) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return trials_.count(trial) > 0;
+  return trial >= 0 && trial < static_cast<std::int64_t>(done_.size()) && done_[static_cast<size_t>(trial)];
+}
+
+std::int64_t TrialLog::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return size_;
+}
+
+void TrialLog::MarkDone(std::int64_t trial) {
+  if (trial >= static_cast<std::int64_t>(done_.size())) done_.resize(static_cast<size_t>(trial) + 1, false);
+  done_[static_cast<size_t>(trial)] = true;
+  ++size_;
 }
 
 void TrialLog::Append(const PickTrialRecord& record) {
@@ -388,7 +399,7 @@ void TrialLog::Append(const PickTrialRecord& record) {
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(std::string("TrialLog::Append: ") + e.what());
   }
-  if (trials_.count(record.trial) > 0) {
+  if (record.trial < static_cast<std::int64_t>(done_.size()) && done_[static_cast<size_t>(record.trial)]) {
     throw std::invalid_argument("TrialLog::Append: trial " + std::to_string(record.trial) + " is already in " +
                                 path_.string());
   }
@@ -398,8 +409,7 @@ void TrialLog::Append(const PickTrialRecord& record) {
       ::fsync(::fileno(file_)) != 0) {
     throw std::runtime_error("cannot write to " + path_.string() + ": " + std::strerror(errno));
   }
-  records_.push_back(record);
-  trials_.insert(record.trial);
+  MarkDone(record.trial);
 }
 
 // ============================================================================= summary

@@ -6,7 +6,6 @@
 #include <map>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -60,27 +59,33 @@ class TrialLog {
 
   /// DIR/trials.jsonl.
   const std::filesystem::path& path() const { return path_; }
-  /// The records the file held when it was opened, then those appended, in file order. Not
-  /// while another thread appends (the vector may grow).
-  const std::vector<PickTrialRecord>& records() const { return records_; }
+  /// The records the file held when it was opened (a resumed run's), in file order. Appended
+  /// records are not kept, so a long run's memory stays flat: read the file back
+  /// (ReadTrialsJsonl) for all of them.
+  const std::vector<PickTrialRecord>& resumed_records() const { return resumed_; }
   /// Whether trial `trial` already has a record (a resumed run skips it).
   bool Contains(std::int64_t trial) const;
+  /// How many trials the file holds now.
+  std::int64_t size() const;
   /// Whether a last line was dropped when the file was opened (a crash mid-write).
   bool dropped_truncated_line() const { return dropped_truncated_line_; }
 
   /// Writes `record` as one line. Throws std::invalid_argument for a record of another policy
-  /// or seed or a trial already written, std::runtime_error when the write fails.
+  /// or seed, a negative trial index or a trial already written, std::runtime_error when the
+  /// write fails.
   void Append(const PickTrialRecord& record);
 
  private:
   void CheckBelongs(const PickTrialRecord& record, const std::string& where) const;
+  void MarkDone(std::int64_t trial);  // trial >= 0 (CheckBelongs)
 
   std::filesystem::path dir_;
   std::filesystem::path path_;
   std::string policy_;
   std::uint64_t base_seed_;
-  std::vector<PickTrialRecord> records_;
-  std::set<std::int64_t> trials_;
+  std::vector<PickTrialRecord> resumed_;
+  std::vector<bool> done_;  // by trial index: one bit per trial, not a record
+  std::int64_t size_{0};
   bool dropped_truncated_line_{false};
   std::FILE* file_{nullptr};
   mutable std::mutex mutex_;

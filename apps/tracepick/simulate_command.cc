@@ -89,7 +89,7 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
   EnsureDirectory(dir);
   diagrams::TrialLog log(dir, run.policy, options.seed);
   if (log.dropped_truncated_line()) err << "simulate: dropped a truncated last line of " << log.path() << "\n";
-  const std::int64_t resumed = static_cast<std::int64_t>(log.records().size());
+  const std::int64_t resumed = log.size();
   if (resumed > 0) err << "simulate: resuming " << dir << " (" << resumed << " trials already done)\n";
 
   ProgressBar bar(err, options.trials, {"simulate " + run.policy, "trials", interactive});
@@ -98,11 +98,10 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
   mc.num_trials = options.trials;
   mc.base_seed = options.seed;
   mc.num_threads = options.threads;
-  // A copy: the log grows (and its storage moves) while trials run.
-  std::map<std::int64_t, diagrams::PickTrialRecord> resumed_records;
-  for (const auto& r : log.records()) resumed_records[r.trial] = r;
+  std::map<std::int64_t, const diagrams::PickTrialRecord*> resumed_records;
+  for (const auto& r : log.resumed_records()) resumed_records[r.trial] = &r;
   const auto trial = [&](const systems::TrialInfo& info) -> diagrams::PickTrialRecord {
-    if (const auto it = resumed_records.find(info.index); it != resumed_records.end()) return it->second;
+    if (const auto it = resumed_records.find(info.index); it != resumed_records.end()) return *it->second;
     diagrams::PickTrialArtifacts artifacts;
     diagrams::PickTrialRecord record = simulation.RunTrial(info, &artifacts);
     if (info.index < options.images && artifacts.capture && artifacts.capture->depth.width() > 1) {
@@ -130,10 +129,12 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
     bar.set_status("success " + Percent(static_cast<double>(successes) / static_cast<double>(done)));
     bar.Update(done);
   };
-  const auto results = systems::RunMonteCarlo<diagrams::PickTrialRecord>(mc, trial, on_result);
+  // Nothing is kept per trial while they run (the log has them on disk): memory stays flat.
+  systems::StreamMonteCarlo<diagrams::PickTrialRecord>(mc, trial, on_result);
   bar.Finish();
-  for (const auto& r : log.records()) {
-    if (r.trial < options.trials) run.records.push_back(r);
+  // The summary and the report read the whole run back.
+  for (auto& r : diagrams::ReadTrialsJsonl(log.path())) {
+    if (r.trial < options.trials) run.records.push_back(std::move(r));
   }
   std::sort(run.records.begin(), run.records.end(),
             [](const auto& a, const auto& b) { return a.trial < b.trial; });

@@ -5,6 +5,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,33 +64,46 @@ TrialResult<Record> RunTrial(std::uint64_t base_seed, std::int64_t index, const 
   return result;
 }
 
-/// Runs options.num_trials trials of `trial` (Record(const TrialInfo&)) on a thread pool.
-/// Trial i sees only (base_seed, i), so results are identical for any thread count and any
-/// trial can be replayed alone with RunTrial. A trial that throws becomes a failed TrialResult;
-/// the run goes on. `on_result`, if given, receives each result as it finishes (in completion
-/// order, one call at a time) — for progress bars and crash-safe output. Returns all results in
-/// index order.
+/// Runs options.num_trials trials of `trial` (Record(const TrialInfo&)) on a thread pool and
+/// hands each result to `on_result` as it finishes (in completion order, one call at a time),
+/// keeping none: memory stays flat however many trials run (for long runs that write each
+/// result out). Trial i sees only (base_seed, i), so results are identical for any thread
+/// count and any trial can be replayed alone with RunTrial. A trial that throws becomes a failed
+/// TrialResult; the run goes on. An exception from `on_result` stops further calls and is
+/// rethrown once the running trials end.
+template <typename Record, typename TrialFunction>
+void StreamMonteCarlo(const MonteCarloOptions& options, const TrialFunction& trial,
+                      const std::function<void(const TrialResult<Record>&)>& on_result) {
+  internal::ValidateOptions(options);
+  if (!on_result) throw std::invalid_argument("StreamMonteCarlo: on_result is empty (nothing would see the results)");
+  std::mutex report_mutex;
+  std::exception_ptr callback_error;
+  internal::ParallelFor(options.num_trials, options.num_threads, [&](std::int64_t i) {
+    const TrialResult<Record> result = RunTrial<Record>(options.base_seed, i, trial);
+    std::lock_guard<std::mutex> lock(report_mutex);
+    if (callback_error) return;
+    try {
+      on_result(result);
+    } catch (...) {
+      callback_error = std::current_exception();
+    }
+  });
+  if (callback_error) std::rethrow_exception(callback_error);
+}
+
+/// StreamMonteCarlo that also returns all results, in index order. `on_result`, if given,
+/// receives each result as it finishes (for progress bars and crash-safe output).
 template <typename Record, typename TrialFunction>
 std::vector<TrialResult<Record>> RunMonteCarlo(
     const MonteCarloOptions& options, const TrialFunction& trial,
     const std::function<void(const TrialResult<Record>&)>& on_result = nullptr) {
   internal::ValidateOptions(options);
   std::vector<TrialResult<Record>> results(static_cast<size_t>(options.num_trials));
-  std::mutex report_mutex;
-  std::exception_ptr callback_error;
-  internal::ParallelFor(options.num_trials, options.num_threads, [&](std::int64_t i) {
-    results[static_cast<size_t>(i)] = RunTrial<Record>(options.base_seed, i, trial);
-    if (on_result) {
-      std::lock_guard<std::mutex> lock(report_mutex);
-      if (callback_error) return;
-      try {
-        on_result(results[static_cast<size_t>(i)]);
-      } catch (...) {
-        callback_error = std::current_exception();
-      }
-    }
+  StreamMonteCarlo<Record>(options, trial, [&](const TrialResult<Record>& result) {
+    TrialResult<Record>& kept = results[static_cast<size_t>(result.index)];
+    kept = result;
+    if (on_result) on_result(kept);
   });
-  if (callback_error) std::rethrow_exception(callback_error);
   return results;
 }
 

@@ -36,7 +36,9 @@ void ExpectSame(const std::vector<TrialResult<R>>& a, const std::vector<TrialRes
     EXPECT_EQ(a[i].seed, b[i].seed);
     EXPECT_EQ(a[i].ok(), b[i].ok());
     EXPECT_EQ(a[i].error, b[i].error);
-    if (a[i].ok() && b[i].ok()) EXPECT_TRUE(*a[i].record == *b[i].record) << "trial " << i;
+    if (a[i].ok() && b[i].ok()) {
+      EXPECT_TRUE(*a[i].record == *b[i].record) << "trial " << i;
+    }
   }
 }
 
@@ -92,6 +94,23 @@ TEST(MonteCarloTest, ResultsStreamToTheCallerOncePerTrial) {
   EXPECT_EQ(seen.size(), 25u);
   for (std::int64_t i = 0; i < 25; ++i) EXPECT_EQ(seen.count(i), 1u);
   EXPECT_EQ(failures, 5);
+}
+
+TEST(MonteCarloTest, StreamingGivesTheSameResultsAndKeepsNone) {
+  const auto all = RunMonteCarlo<Record>({30, 8, 2}, Trial);
+  std::vector<TrialResult<Record>> streamed(30);
+  int calls = 0;
+  StreamMonteCarlo<Record>({30, 8, 2}, Trial, [&](const TrialResult<Record>& r) {
+    ++calls;
+    streamed[static_cast<size_t>(r.index)] = r;
+  });
+  EXPECT_EQ(calls, 30);
+  ExpectSame(all, streamed);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(
+      StreamMonteCarlo<Record>({4, 0, 2}, Trial, [](const TrialResult<Record>&) { throw std::runtime_error("disk full"); }),
+      std::runtime_error, "disk full");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(StreamMonteCarlo<Record>({4, 0, 2}, Trial, nullptr), std::invalid_argument,
+                                  "on_result is empty");
 }
 
 TEST(MonteCarloTest, BadOptionsAndCallbackErrorsAreReported) {

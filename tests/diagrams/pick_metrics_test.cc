@@ -332,11 +332,16 @@ TEST_F(PickMetricsTrialLogTest, MissingFolderStartsEmptyAndRecordsResume) {
   {
     TrialLog log(dir_, "fcn", 7);
     EXPECT_TRUE(fs::is_directory(dir_));
-    EXPECT_TRUE(log.records().empty());
+    EXPECT_TRUE(log.resumed_records().empty());
+    EXPECT_EQ(log.size(), 0);
     EXPECT_FALSE(log.Contains(0));
     log.Append(TenTrials()[0]);
     log.Append(TenTrials()[4]);
     EXPECT_TRUE(log.Contains(4));
+    EXPECT_FALSE(log.Contains(3));
+    EXPECT_FALSE(log.Contains(5));
+    EXPECT_EQ(log.size(), 2);
+    EXPECT_TRUE(log.resumed_records().empty()) << "appended records are on disk only";
     // Flushed at once: another reader sees both lines while the log is still open.
     EXPECT_EQ(ReadTrialsJsonl(file()).size(), 2u);
   }
@@ -344,13 +349,16 @@ TEST_F(PickMetricsTrialLogTest, MissingFolderStartsEmptyAndRecordsResume) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
   EXPECT_EQ(text.back(), '\n');
   TrialLog resumed(dir_, "fcn", 7);
-  ASSERT_EQ(resumed.records().size(), 2u);
-  EXPECT_EQ(resumed.records()[1].trial, 4);
-  EXPECT_EQ(resumed.records()[1].cause, "seal_not_achieved");
+  ASSERT_EQ(resumed.resumed_records().size(), 2u);
+  EXPECT_EQ(resumed.size(), 2);
+  EXPECT_EQ(resumed.resumed_records()[1].trial, 4);
+  EXPECT_EQ(resumed.resumed_records()[1].cause, "seal_not_achieved");
   EXPECT_TRUE(resumed.Contains(0));
   EXPECT_FALSE(resumed.Contains(1));
   EXPECT_FALSE(resumed.dropped_truncated_line());
   resumed.Append(TenTrials()[1]);
+  EXPECT_EQ(resumed.size(), 3);
+  EXPECT_EQ(resumed.resumed_records().size(), 2u);
   EXPECT_EQ(ReadTrialsJsonl(file()).size(), 3u);
 }
 
@@ -358,7 +366,7 @@ TEST_F(PickMetricsTrialLogTest, EmptyFileHasNoRecords) {
   fs::create_directories(dir_);
   AppendRaw("");
   TrialLog log(dir_, "fcn", 7);
-  EXPECT_TRUE(log.records().empty());
+  EXPECT_TRUE(log.resumed_records().empty());
   EXPECT_TRUE(ReadTrialsJsonl(file()).empty());
 }
 
@@ -376,19 +384,19 @@ TEST_F(PickMetricsTrialLogTest, TruncatedLastLineIsDroppedAndCutOff) {
   {
     TrialLog log(dir_, "fcn", 7);
     EXPECT_TRUE(log.dropped_truncated_line());
-    EXPECT_EQ(log.records().size(), 3u);
+    EXPECT_EQ(log.resumed_records().size(), 3u);
     EXPECT_EQ(Contents(), good) << "cut back to the last complete line";
     log.Append(TenTrials()[3]);
   }
   EXPECT_EQ(Contents(), good + next + "\n");
   // A complete JSON object whose newline never made it is dropped too (its trial reruns).
   AppendRaw(TrialRecordToJsonLine(TenTrials()[4]));
-  EXPECT_EQ(TrialLog(dir_, "fcn", 7).records().size(), 4u);
+  EXPECT_EQ(TrialLog(dir_, "fcn", 7).resumed_records().size(), 4u);
   // So is a last line that ends in a newline but does not parse.
   AppendRaw("{\"trial\": 5, \"se\n");
   TrialLog log(dir_, "fcn", 7);
   EXPECT_TRUE(log.dropped_truncated_line());
-  EXPECT_EQ(log.records().size(), 4u);
+  EXPECT_EQ(log.resumed_records().size(), 4u);
   EXPECT_EQ(Contents(), good + next + "\n");
 }
 
@@ -431,7 +439,7 @@ TEST_F(PickMetricsTrialLogTest, AnotherRunsFolderIsRefused) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(TrialLog(dir_, "fcn", 8), std::runtime_error,
                                   "holds a run with policy fcn and another seed");
   TRACEPICK_EXPECT_THROWS_MESSAGE(TrialLog(dir_, "fcn", 8), std::runtime_error, "use another --out");
-  EXPECT_EQ(TrialLog(dir_, "fcn", 7).records().size(), 3u) << "the refusals changed nothing";
+  EXPECT_EQ(TrialLog(dir_, "fcn", 7).resumed_records().size(), 3u) << "the refusals changed nothing";
 
   TrialLog log(dir_, "fcn", 7);
   PickTrialRecord other = TenTrials()[5];
@@ -463,7 +471,7 @@ TEST_F(PickMetricsTrialLogTest, ConcurrentAppendsWriteWholeLines) {
       });
     }
     for (auto& thread : threads) thread.join();
-    EXPECT_EQ(log.records().size(), 100u);
+    EXPECT_EQ(log.size(), 100);
   }
   const auto records = ReadTrialsJsonl(file());
   ASSERT_EQ(records.size(), 100u);

@@ -32,7 +32,7 @@ enum class RobotMode {
   /// The arm and gripper stand still at config.initial_q (jaw at initial_jaw_width) as fixed
   /// collision geometry (friction 1, the fingers too): no servo, no dynamics, no gripper. For
   /// settling parts while the robot waits (the scene generator): the servoed arm costs ~25 µs per
-  /// physics step even standing still, a third of a settling pile's step. Commands and moves of
+  /// physics step even standing still (a third of a bin's settling time). Commands and moves of
   /// the robot, and states that would change it (pose, gripper command, sensors, a held part),
   /// are refused (std::logic_error); jaw force, object detection and vacuum read zero, joint
   /// positions and jaw width the fixed pose.

@@ -15,6 +15,7 @@ add_library(tracepick_bullet
   cell_render_meshes.cc
   cell_world.cc
   multibody_builder.cc
+  one_sided_joint_rows.cc
   scene_generator.cc)
 add_library(tracepick::bullet ALIAS tracepick_bullet)
 # PRIVATE: the public headers are Bullet-free (only the internal multibody_builder.h includes

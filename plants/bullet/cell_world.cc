@@ -19,11 +19,10 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "tracepick/plants/bullet/multibody_builder.h"
+#include "tracepick/plants/bullet/one_sided_joint_rows.h"
 #include "tracepick/plants/bullet/suction_seal.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 
@@ -82,26 +81,21 @@ btVector3 GetVector(const double* in) { return btVector3(in[0], in[1], in[2]); }
 // commanded force, but whose impulse against the finger overrunning the screw (moving towards the
 // target faster than commanded, e.g. flung by a contact) is capped at the screw's holding force.
 // (btMultiBodyJointMotor only has one symmetric cap.)
-class JawDriveMotor final : public btMultiBodyJointMotor {
+class JawDriveMotor final : public OneSidedJointMotor {
  public:
-  JawDriveMotor(btMultiBody* body, int link) : btMultiBodyJointMotor(body, link, 0.0, 0.0) {}
+  using OneSidedJointMotor::OneSidedJointMotor;
   /// direction: sign of (target - q); 0 at the target (both caps = drive).
   void SetCaps(double drive_impulse, double hold_impulse, int direction) {
     setMaxAppliedImpulse(drive_impulse);  // what the jaw sensors compare against
     lower_ = direction > 0 ? -hold_impulse : -drive_impulse;
     upper_ = direction < 0 ? hold_impulse : drive_impulse;
   }
-  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                            const btContactSolverInfo& info) override {
-    const int first = rows.size();
-    btMultiBodyJointMotor::createConstraintRows(rows, data, info);
-    for (int r = first; r < rows.size(); ++r) {
-      rows[r].m_lowerLimit = lower_;
-      rows[r].m_upperLimit = upper_;
-    }
-  }
 
  private:
+  void BoundRow(btMultiBodySolverConstraint& row) const override {
+    row.m_lowerLimit = lower_;
+    row.m_upperLimit = upper_;
+  }
   double lower_ = 0.0, upper_ = 0.0;
 };
 
@@ -158,10 +152,10 @@ struct CellWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btCollisionObject>> robot_obstacles;  // kFixedObstacle: per link shape
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // motors and limits
-  std::vector<btMultiBodyJointMotor*> motors;                       // per Bullet link
+  std::vector<OneSidedJointMotor*> motors;                       // per Bullet link
   // Self-locking jaw drive: per finger, a limit constraint that keeps the finger between its drive
   // position and its target (see UpdateJawLock).
-  btMultiBodyJointLimitConstraint* jaw_locks[2] = {nullptr, nullptr};
+  OneSidedJointLimit* jaw_locks[2] = {nullptr, nullptr};
   JawDriveMotor* jaw_drives[2] = {nullptr, nullptr};  // = motors[finger_links[k]]
   double jaw_lock_q[2] = {0.0, 0.0};  // where each finger's drive holds it (m)
   int arm_links[kArmJointCount];
@@ -331,13 +325,13 @@ void CellWorld::Impl::AddRobotDynamics() {
   for (int i = 0; i < static_cast<int>(arm.joints.size()); ++i) {
     const MultiBodyJoint& j = arm.joints[i];
     const bool finger = i == finger_links[0] || i == finger_links[1];
-    std::unique_ptr<btMultiBodyJointMotor> motor;
+    std::unique_ptr<OneSidedJointMotor> motor;
     if (finger) {
       auto drive = std::make_unique<JawDriveMotor>(arm.body.get(), i);
       jaw_drives[i == finger_links[0] ? 0 : 1] = drive.get();
       motor = std::move(drive);
     } else {
-      motor = std::make_unique<btMultiBodyJointMotor>(arm.body.get(), i, 0.0, 0.0);
+      motor = std::make_unique<OneSidedJointMotor>(arm.body.get(), i);
     }
     motors[i] = motor.get();
     world->addMultiBodyConstraint(motor.get());
@@ -345,7 +339,7 @@ void CellWorld::Impl::AddRobotDynamics() {
     // A self-locking jaw's limits (UpdateJawLock) lie within the stroke: they are its end stops.
     const bool locked_finger = finger && config.gripper.jaw_holding_force > 0.0;
     if (std::isfinite(j.lower) && std::isfinite(j.upper) && !locked_finger) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(arm.body.get(), i, j.lower, j.upper);
+      auto limit = std::make_unique<OneSidedJointLimit>(arm.body.get(), i, j.lower, j.upper);
       world->addMultiBodyConstraint(limit.get());
       constraints.push_back(std::move(limit));
     }
@@ -353,7 +347,7 @@ void CellWorld::Impl::AddRobotDynamics() {
   for (int k = 0; k < 2; ++k) {
     if (auto* col = mb().getLink(finger_links[k]).m_collider) col->setFriction(config.gripper.finger_friction);
     const int i = finger_links[k];
-    auto lock = std::make_unique<btMultiBodyJointLimitConstraint>(arm.body.get(), i, 0.0, finger_stroke);
+    auto lock = std::make_unique<OneSidedJointLimit>(arm.body.get(), i, 0.0, finger_stroke);
     jaw_locks[k] = lock.get();
     lock->setMaxAppliedImpulse(config.gripper.jaw_holding_force * config.time_step);
     world->addMultiBodyConstraint(lock.get());
@@ -701,14 +695,14 @@ void CellWorld::Impl::CheckStability() const {
     if (std::abs(v) > bound) fail("joint '" + j.name + "' speed " + Fmt(std::abs(v)) + " exceeds " + Fmt(bound));
   }
   for (const Part& p : parts) {
-    const std::string name = "part " + std::to_string(p.instance.id) + " ('" + p.instance.type->name + "')";
+    auto name = [&p] { return "part " + std::to_string(p.instance.id) + " ('" + p.instance.type->name + "')"; };
     const btTransform& X = p.body->getWorldTransform();
     const btVector3 v = p.body->getLinearVelocity(), w = p.body->getAngularVelocity();
     const double all = X.getOrigin().x() + X.getOrigin().y() + X.getOrigin().z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z();
-    if (!std::isfinite(all)) fail(name + " has a non-finite pose or velocity");
-    if (v.length() > s.max_part_speed) fail(name + " speed " + Fmt(v.length()) + " m/s exceeds " + Fmt(s.max_part_speed) + " m/s");
+    if (!std::isfinite(all)) fail(name() + " has a non-finite pose or velocity");
+    if (v.length() > s.max_part_speed) fail(name() + " speed " + Fmt(v.length()) + " m/s exceeds " + Fmt(s.max_part_speed) + " m/s");
     if (w.length() > s.max_part_angular_speed) {
-      fail(name + " angular speed " + Fmt(w.length()) + " rad/s exceeds " + Fmt(s.max_part_angular_speed) + " rad/s");
+      fail(name() + " angular speed " + Fmt(w.length()) + " rad/s exceeds " + Fmt(s.max_part_angular_speed) + " rad/s");
     }
   }
 }

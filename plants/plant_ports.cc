@@ -29,6 +29,16 @@ PadSize ParsePadSize(const std::string& text) {
   throw std::invalid_argument("pad size '" + text + "' is not one of L, M, S");
 }
 
+std::optional<PadSize> PadOfCollision(const std::string& name) {
+  if (name.size() < 5 || name.compare(0, 4, "pad_") != 0 || (name.size() > 5 && name[5] != '_')) return std::nullopt;
+  switch (name[4]) {
+    case 'L': return PadSize::kLarge;
+    case 'M': return PadSize::kMedium;
+    case 'S': return PadSize::kSmall;
+    default: return std::nullopt;
+  }
+}
+
 namespace {
 void CheckRange(const char* field, int value, int lo, int hi, const char* unit) {
   if (value < lo || value > hi) {

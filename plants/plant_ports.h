@@ -56,6 +56,11 @@ double PadDiameter(PadSize pad);
 const char* PadName(PadSize pad);
 /// Parses "L"/"M"/"S" (also "large"/"medium"/"small"); throws std::invalid_argument naming the text.
 PadSize ParsePadSize(const std::string& text);
+/// The pad a robot collision shape belongs to, by its URDF name: "pad_L", "pad_M", "pad_S", or
+/// one of those followed by "_" and anything ("pad_M_fitting"). A gripper with interchangeable
+/// cups describes each cup so; the plant and the planner use the shapes of the pad in use only,
+/// and a tool that ignores the names sees all cups at once (their envelope). Other names: none.
+std::optional<PadSize> PadOfCollision(const std::string& collision_name);
 
 /// A gripper goal with the fields of thesis table 4.2 (the ROS action goal of the thesis's
 /// gripper server), plus the pad selection of the modular gripper.

@@ -31,9 +31,11 @@
                       body's lower face at z = 90 mm; q = 0..0.02 m each, jaw gap = 2 q = 0..40 mm.
                       finger_right_joint mimics finger_left_joint (multiplier 1).
     tcp               jaw tip centre: (0, 0, 0.150) in tool0, axes as tool0.
-    vacuum pad        tube 12 mm diameter + 30 mm pad ("Large" size of the thesis) at x = +45 mm
-                      from the jaw axis; its tip is 10 mm beyond the jaw tips so the jaws stay
-                      clear while suctioning.
+    vacuum pad        tube 12 mm diameter at x = +45 mm from the jaw axis, and one of three
+                      interchangeable cups (thesis 4.2.1) on its end: L 30 mm x 12 mm; M 10 mm x
+                      8 mm on a 13 mm x 4 mm fitting (G1/8-like); S 6 mm x 6 mm on an 8 mm x 6 mm
+                      fitting (M5-like). Every cup's lip is 10 mm beyond the jaw tips so the jaws
+                      stay clear while suctioning. The visual shows the L cup.
     tcp_s             vacuum pad tip: (0.045, 0, 0.160) in tool0, axes as tool0.
     camera            RealSense D435i-sized box (25 x 90 x 25 mm, 72 g) on a bracket at the body's
                       -x side, looking along tool0 +z.
@@ -379,9 +381,27 @@
       <origin xyz="0 0 0.029" rpy="0 0 0"/>
       <geometry><cylinder radius="0.006" length="0.058"/></geometry>
     </collision>
-    <collision name="pad">
+    <!-- The interchangeable cups (plants/plant_ports.h PadOfCollision: the plant and the planner
+         use the mounted pad's shapes only). Each ends at tcp_s, 12 mm below the tube. -->
+    <collision name="pad_L">
       <origin xyz="0 0 0.064" rpy="0 0 0"/>
       <geometry><cylinder radius="0.015" length="0.012"/></geometry>
+    </collision>
+    <collision name="pad_M">
+      <origin xyz="0 0 0.066" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.005" length="0.008"/></geometry>
+    </collision>
+    <collision name="pad_M_fitting">
+      <origin xyz="0 0 0.060" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.0065" length="0.004"/></geometry>
+    </collision>
+    <collision name="pad_S">
+      <origin xyz="0 0 0.067" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.003" length="0.006"/></geometry>
+    </collision>
+    <collision name="pad_S_fitting">
+      <origin xyz="0 0 0.061" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.004" length="0.006"/></geometry>
     </collision>
   </link>
 

@@ -218,6 +218,7 @@ struct CellWorld::Impl {
   void BuildStatic();
   void AddPartBody(Part* part);
   void UpdateColliders();
+  void MountPad(plants::PadSize pad);
   void ControlUpdate();
   void PhysicsStep();
   void TryAttach();
@@ -471,6 +472,13 @@ void CellWorld::Impl::UpdateColliders() {
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
   mb().updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+}
+
+// The commanded pad's cup on the gripper (an instant change: the modular gripper's cups are
+// not changed by the robot here). Its colliders' AABBs follow at once.
+void CellWorld::Impl::MountPad(plants::PadSize pad) {
+  if (!arm.MountPad(pad)) return;
+  for (const auto& collider : colliders) world->updateSingleAabb(collider.get());
 }
 
 // The UR-like servo (and the jaw and vacuum controllers) at the control rate.
@@ -901,6 +909,7 @@ void CellWorld::SetGripperCommand(const plants::GripperCommand& command) {
   impl_->RequireSimulatedRobot("SetGripperCommand");
   command.Validate();
   impl_->gripper_command = command;
+  impl_->MountPad(command.pad);
 }
 const plants::GripperCommand& CellWorld::gripper_command() const { return impl_->gripper_command; }
 
@@ -1035,6 +1044,7 @@ void CellWorld::SetState(const Eigen::VectorXd& state) {
   g.pad = static_cast<plants::PadSize>(static_cast<int>(c[7]));
   g.Validate();
   m.gripper_command = g;
+  if (!m.robot_fixed) m.MountPad(g.pad);
   for (int k = 0; k < 2; ++k) m.jaw_lock_q[k] = x[kJawLock + k];  // exact: the state round-trips
   m.ApplyJawLock();
   m.jaw_force = x[kSensors + 0];

@@ -259,8 +259,10 @@ MultiBodyModel BuildMultiBody(const motion::RobotModel& model, const std::string
   out.body->setMaxCoordinateVelocity(100.0);
   out.body->setHasSelfCollision(false);
 
-  // Collision shapes per body, in the Bullet link frame K.
+  // Collision shapes per body, in the Bullet link frame K; vacuum cups apart (MountPad).
   out.link_shapes.resize(bodies.size());
+  out.fixed_shapes.resize(bodies.size());
+  for (auto& per_body : out.pad_shapes) per_body.resize(bodies.size());
   for (size_t b = 0; b < bodies.size(); ++b) {
     const Eigen::Isometry3d X_KB = props[b].X_BK.inverse();
     for (const auto& [name, X_BL] : bodies[b].links) {
@@ -272,12 +274,43 @@ MultiBodyModel BuildMultiBody(const motion::RobotModel& model, const std::string
                                   (shape.name.empty() ? "" : " ('" + shape.name + "')");
         std::unique_ptr<btCollisionShape> child = MakeShape(source, where, shape.geometry);
         if (!out.link_shapes[b]) out.link_shapes[b] = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-        out.link_shapes[b]->addChildShape(ToBt(X_KB * X_BL * shape.X_LG), child.get());
+        const MultiBodyModel::LinkShape entry{ToBt(X_KB * X_BL * shape.X_LG), child.get()};
+        if (const std::optional<plants::PadSize> pad = plants::PadOfCollision(shape.name)) {
+          out.pad_shapes[static_cast<int>(*pad)][b].push_back(entry);
+        } else {
+          out.fixed_shapes[b].push_back(entry);
+          out.link_shapes[b]->addChildShape(entry.X_KG, entry.shape);
+        }
         out.child_shapes.push_back(std::move(child));
       }
     }
   }
+  bool has_cups = false;
+  for (const auto& per_body : out.pad_shapes) {
+    for (const auto& shapes : per_body) has_cups |= !shapes.empty();
+  }
+  if (has_cups) out.RebuildCompounds(plants::PadSize::kLarge);
   return out;
+}
+
+bool MultiBodyModel::MountPad(plants::PadSize pad) {
+  if (!mounted_pad || *mounted_pad == pad) return false;
+  RebuildCompounds(pad);
+  return true;
+}
+
+void MultiBodyModel::RebuildCompounds(plants::PadSize pad) {
+  for (size_t b = 0; b < link_shapes.size(); ++b) {
+    bool has_cup = false;
+    for (const auto& per_body : pad_shapes) has_cup |= !per_body[b].empty();
+    if (!has_cup) continue;
+    btCompoundShape& compound = *link_shapes[b];
+    while (compound.getNumChildShapes() > 0) compound.removeChildShapeByIndex(compound.getNumChildShapes() - 1);
+    for (const LinkShape& s : fixed_shapes[b]) compound.addChildShape(s.X_KG, s.shape);
+    for (const LinkShape& s : pad_shapes[static_cast<int>(pad)][b]) compound.addChildShape(s.X_KG, s.shape);
+    compound.recalculateLocalAabb();  // (adding only grows it)
+  }
+  mounted_pad = pad;
 }
 
 }  // namespace tracepick::bullet

@@ -2,6 +2,7 @@
 
 // Internal to the Bullet plant: this header includes Bullet (double precision), unlike the
 // plant's public headers.
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 
+#include "tracepick/plants/plant_ports.h"
 #include "tracepick/systems/motion/kinematics/robot_model.h"
 
 namespace tracepick::bullet {
@@ -43,6 +45,24 @@ struct MultiBodyModel {
   /// Per Bullet link (index 0 = base, i + 1 = link i): its compound collision shape, or null.
   std::vector<std::unique_ptr<btCompoundShape>> link_shapes;
   std::vector<std::unique_ptr<btCollisionShape>> child_shapes;
+  /// A child of a link's compound: its pose in the Bullet link frame K and its shape.
+  struct LinkShape {
+    btTransform X_KG;
+    btCollisionShape* shape;
+  };
+  /// Per Bullet link: its shapes other than the vacuum cups, in URDF order.
+  std::vector<std::vector<LinkShape>> fixed_shapes;
+  /// Per pad size (index: plants::PadSize) and Bullet link: the shapes of that interchangeable cup
+  /// (the URDF collisions plants::PadOfCollision names). The compounds hold one cup at a time.
+  std::array<std::vector<std::vector<LinkShape>>, 3> pad_shapes;
+  std::optional<plants::PadSize> mounted_pad;  ///< none: the model has no cups
+  /// Puts cup `pad` on the gripper: the compounds that carry cups are rebuilt from the fixed
+  /// shapes and that cup's, in a fixed order (so a world that mounted other cups before, or none,
+  /// is the same). Returns false when it is mounted already or the model has no cups; after true,
+  /// update the link colliders' AABBs.
+  bool MountPad(plants::PadSize pad);
+  /// MountPad's work, also when `pad` is mounted (BuildMultiBody mounts L so).
+  void RebuildCompounds(plants::PadSize pad);
   /// Per Bullet link i: the movable joint that carries it.
   std::vector<MultiBodyJoint> joints;
   std::map<std::string, LinkFrame> frames;  ///< every URDF link by name
@@ -63,7 +83,8 @@ inline constexpr double kPrimitiveMargin = 0.001;
 /// Builds a fixed-base btMultiBody from `model`: one Bullet link per movable joint (revolute,
 /// continuous, prismatic), links on fixed joints merged into their parent (mass, inertia and
 /// shapes combined); collision boxes, cylinders and spheres as Bullet primitives, meshes (STL/OBJ)
-/// as convex hulls with a 2 mm margin. `source` names the model in messages (e.g. "URDF 'x.urdf'").
+/// as convex hulls with a 2 mm margin; with the L vacuum cup mounted when the model has cups.
+/// `source` names the model in messages (e.g. "URDF 'x.urdf'").
 /// Throws std::runtime_error naming source, link or joint and the problem: a link on a movable
 /// joint without mass or with a zero principal inertia, a missing or unreadable mesh file, a
 /// package:// mesh URI, a mesh with fewer than 4 distinct vertices.

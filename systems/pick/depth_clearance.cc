@@ -83,7 +83,10 @@ float MedianOfCross(const perception::DepthImage& depth, int u, int v) {
     if (depth.Contains(i, j) && depth.IsValid(i, j)) values[n++] = depth(i, j);
   }
   if (n == 0) return 0.0f;
-  std::sort(values, values + n);
+  // Insertion sort of at most 5 values (std::sort here drew a false -Warray-bounds from GCC 12).
+  for (int i = 1; i < n; ++i) {
+    for (int j = i; j > 0 && values[j] < values[j - 1]; --j) std::swap(values[j], values[j - 1]);
+  }
   return values[n / 2];
 }
 
@@ -138,8 +141,9 @@ DepthClearanceChecker::DepthClearanceChecker(const motion::RobotModel& model, De
                                     "' has a mesh collision shape; only boxes, cylinders and spheres are sampled");
       }
       const int index = poses_.GetLinkIndex(link.name);
+      const std::optional<plants::PadSize> pad = plants::PadOfCollision(shape.name);
       for (const Eigen::Vector3d& p_G : SampleSurface(shape.geometry, options_.sample_spacing)) {
-        samples_.push_back({index, shape.X_LG * p_G});
+        samples_.push_back({index, shape.X_LG * p_G, pad});
       }
     }
   }
@@ -149,13 +153,15 @@ DepthClearanceChecker::DepthClearanceChecker(const motion::RobotModel& model, De
   }
 }
 
-DepthClearanceResult DepthClearanceChecker::Check(const Eigen::VectorXd& q, const plants::CameraFrame& frame) const {
+DepthClearanceResult DepthClearanceChecker::Check(const Eigen::VectorXd& q, const plants::CameraFrame& frame,
+                                                  std::optional<plants::PadSize> pad) const {
   DepthClearanceResult result;
   const perception::DepthImage& depth = frame.depth;
   if (depth.width() <= 1 || depth.CountValid() == 0) return result;
   const std::vector<Eigen::Isometry3d> X_RL = poses_.CalcPoses(q);
   const Eigen::Isometry3d X_CR = frame.X_RC.inverse();
   for (const Sample& sample : samples_) {
+    if (pad && sample.pad && *sample.pad != *pad) continue;  // another cup, not on the gripper
     const Eigen::Vector3d p_C = X_CR * (X_RL[sample.link] * sample.p_L);
     if (!(p_C.z() > 0.0)) continue;
     const perception::PixelProjection pixel = frame.intrinsics.Project(p_C);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,13 +57,16 @@ class DepthClearanceChecker {
   int num_samples() const { return static_cast<int>(samples_.size()); }
 
   /// q: the RobotLinkPoses positions (six arm joints, then finger_left_joint). A frame without
-  /// depth is clear (nothing is known).
-  DepthClearanceResult Check(const Eigen::VectorXd& q, const plants::CameraFrame& frame) const;
+  /// depth is clear (nothing is known). `pad`: the vacuum cup on the gripper (only its shapes of
+  /// those plants::PadOfCollision names are checked); none: every cup's.
+  DepthClearanceResult Check(const Eigen::VectorXd& q, const plants::CameraFrame& frame,
+                             std::optional<plants::PadSize> pad = std::nullopt) const;
 
  private:
   struct Sample {
     int link;  // index into poses_' links
     Eigen::Vector3d p_L;
+    std::optional<plants::PadSize> pad;  // the cup it belongs to, if any
   };
   DepthClearanceOptions options_;
   motion::RobotLinkPoses poses_;

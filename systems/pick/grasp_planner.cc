@@ -685,7 +685,7 @@ bool GraspPlanner::SceneClear(const GraspPlan& plan, const motion::Vector6d& q, 
   Eigen::VectorXd q7(7);
   const auto check = [&](const motion::Vector6d& q6, const char* where) {
     q7 << q6, finger;
-    const DepthClearanceResult hit = scene_->Check(q7, frame);
+    const DepthClearanceResult hit = scene_->Check(q7, frame, plan.pad);  // the cup the sequencer mounts
     if (!hit.clear) *why = std::string(where) + ": " + hit.Describe();
     return hit.clear;
   };

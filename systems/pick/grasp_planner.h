@@ -98,14 +98,13 @@ struct GraspPlannerConfig {
   /// apart out to pad_search_radius (m) around it, 8 directions each; the nearest fit is used.
   double pad_search_radius{0.012};
   double pad_search_step{0.004};
-  /// The pad's holder (vacuum_pad_link, a 15 mm radius cylinder in the URDF) ends flush with the
-  /// lip, so a 10 or 6 mm pad still presses a 30 mm disc down: on a pocket's floor (a housing
-  /// lying open side up) or beside a shaft, an off-centre holder lands on the wall. Such a pad is
-  /// placed, among the positions it fits within pad_search_radius, where the holder's circle
-  /// (this radius + rim_margin) has the fewest points off the surface (a farther one only when
-  /// it misses at least 3 of rim_samples fewer).
-  /// 0 = off.
-  double pad_holder_radius{0.015};
+  /// For a gripper whose small cups sit flush in a wider holder (a 10 or 6 mm cup in a 30 mm
+  /// plate): that holder's radius (m). On a pocket's floor or beside a shaft an off-centre holder
+  /// lands on the wall, so a cup narrower than it is placed, among the positions it fits within
+  /// pad_search_radius, where the holder's circle (this radius + rim_margin) has the fewest points
+  /// off the surface (a farther one only when it misses at least 3 of rim_samples fewer).
+  /// 0 = off: every cup is its own holder, as in models/ur10 (its URDF gives each cup its shape).
+  double pad_holder_radius{0.0};
   /// How the touched surface is told apart from its neighbours in the depth image (below).
   perception::SurfaceRegionOptions surface_region;
   /// Suction candidates' scores are multiplied by these for the pad that fits them, so a

@@ -79,6 +79,56 @@ TEST(MultiBodyBuilderTest, MergesFixedLinksAndReadsLimitsFromTheUrdf) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(mb.JointIndex("elbow"), std::logic_error, "no movable joint named 'elbow'");
 }
 
+// The pad link's compound (merged into wrist 3) across the pad's axis: its extent along K's axes.
+double CompoundWidth(const MultiBodyModel& mb, int bullet_link) {
+  btVector3 lo, hi;
+  mb.link_shapes[bullet_link + 1]->getAabb(btTransform::getIdentity(), lo, hi);
+  return (hi - lo).length();
+}
+
+TEST(MultiBodyBuilderTest, TheVacuumCupsAreMountedOneAtATime) {
+  const motion::RobotModel model = motion::RobotModel::FromUrdfFile(Ur10Path());
+  MultiBodyModel mb = BuildMultiBody(model, "URDF 'ur10.urdf'");
+  const int link = mb.frames.at("vacuum_pad_link").bullet_link;
+  const int cups = static_cast<int>(mb.pad_shapes[static_cast<int>(plants::PadSize::kLarge)][link + 1].size());
+  EXPECT_EQ(cups, 1);  // pad_L
+  EXPECT_EQ(mb.pad_shapes[static_cast<int>(plants::PadSize::kMedium)][link + 1].size(), 2u);  // cup, fitting
+  EXPECT_EQ(mb.pad_shapes[static_cast<int>(plants::PadSize::kSmall)][link + 1].size(), 2u);
+  ASSERT_TRUE(mb.mounted_pad.has_value());
+  EXPECT_EQ(*mb.mounted_pad, plants::PadSize::kLarge);  // as built
+  btCompoundShape& compound = *mb.link_shapes[link + 1];
+  const int fixed = static_cast<int>(mb.fixed_shapes[link + 1].size());
+  EXPECT_EQ(compound.getNumChildShapes(), fixed + 1);
+  const double with_large = CompoundWidth(mb, link);
+
+  EXPECT_TRUE(mb.MountPad(plants::PadSize::kSmall));
+  EXPECT_FALSE(mb.MountPad(plants::PadSize::kSmall));  // already on
+  EXPECT_EQ(compound.getNumChildShapes(), fixed + 2);
+  // The 30 mm cup is off: the compound's box does not grow, and the cup's shape is gone from it.
+  EXPECT_LE(CompoundWidth(mb, link), with_large + 1e-12);
+  const btCollisionShape* large_cup = mb.pad_shapes[static_cast<int>(plants::PadSize::kLarge)][link + 1][0].shape;
+  for (int i = 0; i < compound.getNumChildShapes(); ++i) EXPECT_NE(compound.getChildShape(i), large_cup);
+  // Back to L: the same children in the same order as built (worlds restored from a state agree).
+  EXPECT_TRUE(mb.MountPad(plants::PadSize::kLarge));
+  const MultiBodyModel fresh = BuildMultiBody(model, "URDF 'ur10.urdf'");
+  ASSERT_EQ(compound.getNumChildShapes(), fresh.link_shapes[link + 1]->getNumChildShapes());
+  for (int i = 0; i < compound.getNumChildShapes(); ++i) {
+    EXPECT_EQ(compound.getChildShape(i)->getShapeType(), fresh.link_shapes[link + 1]->getChildShape(i)->getShapeType());
+    EXPECT_LT((compound.getChildTransform(i).getOrigin() - fresh.link_shapes[link + 1]->getChildTransform(i).getOrigin()).length(),
+              1e-15);
+  }
+  EXPECT_NEAR(CompoundWidth(mb, link), with_large, 1e-12);
+
+  // A robot without cups has nothing to mount.
+  MultiBodyModel plain = BuildMultiBody(motion::RobotModel::FromUrdfFile(WriteTemp("probe_nocups.urdf", OneJointUrdf(
+                                            R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision name="pad_like"><geometry><box size="0.1 0.1 0.1"/></geometry></collision>)"))),
+                                        "URDF 'probe.urdf'");
+  EXPECT_FALSE(plain.mounted_pad.has_value());
+  EXPECT_FALSE(plain.MountPad(plants::PadSize::kSmall));
+  EXPECT_EQ(plain.link_shapes[1]->getNumChildShapes(), 1);
+}
+
 TEST(MultiBodyBuilderTest, MeshCollisionBecomesAConvexHullAndAMissingMeshIsNamed) {
   const std::string stl = WriteTemp("cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
   const std::string inertial =

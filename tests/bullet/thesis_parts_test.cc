@@ -132,6 +132,51 @@ TEST(ThesisPartsTest, TheMediumPadLiftsTheMotorBesideItsShaft) {
   EXPECT_GT(rise, 0.14);
 }
 
+// Each pad's cup has its own shape (models/ur10: the plant mounts the commanded one). Sent down
+// beside the motor's shaft (6 mm tall, 2.5 mm radius) onto its flange, 8 mm from the axis, the
+// 10 mm and the 6 mm cup reach the flange and seal; the 30 mm cup sent the same way lands on the
+// shaft. (Every pad once had the 30 mm cup's shape: then no pad reached such a flange.) The 10 mm
+// pad lifts the motor; the 6 mm one peels off as the lift loads it: the motor's weight 8 mm off
+// the pad, 0.016 N m, is more than its peel limit (2.3 N x 3 mm = 0.007 N m).
+TEST(ThesisPartsTest, SmallCupsGoDownBesideTheMotorShaftWhereTheLargeOneLandsOnIt) {
+  const parts::PartType& motor = Catalogue().Get("motor");
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d* top = nullptr;
+  for (const Eigen::Vector3d& v : motor.visual_mesh.vertices) {
+    if (top == nullptr || v.z() > top->z()) top = &v;
+  }
+  if (top->head<2>().norm() > 0.004) R = Flip();  // shaft up
+  for (const PadSize pad : {PadSize::kMedium, PadSize::kSmall, PadSize::kLarge}) {
+    SCOPED_TRACE(plants::PadName(pad));
+    auto world = OnTable("motor", R);
+    const double flange = TopZ(*world) - 0.006;
+    const Eigen::Vector2d xy = kSpot + Eigen::Vector2d(0.008, 0.0);
+    GripperCommand command;
+    command.pad = pad;
+    command.activate_module = pad != PadSize::kLarge;
+    world->SetGripperCommand(command);
+    world->SetArmPositions(SolveIk(*world, "tcp_s", ToolDown({xy.x(), xy.y(), flange + 0.02})));
+    Wait(world.get(), 0.1);
+    MoveTo(world.get(), SolveIk(*world, "tcp_s", ToolDown({xy.x(), xy.y(), flange + 0.0005})), 0.6, 0.1);
+    const double tip = world->CalcFramePose("tcp_s").translation().z() - flange;
+    if (pad == PadSize::kLarge) {
+      EXPECT_GT(tip, 0.005);  // on the shaft's end
+      continue;
+    }
+    EXPECT_LT(tip, 0.0015);
+    EXPECT_TRUE(world->gripper_state().sealed);
+    const double z0 = world->CalcPartPose(0).translation().z();
+    MoveTo(world.get(), SolveIk(*world, "tcp_s", ToolDown({xy.x(), xy.y(), flange + 0.15})), 1.0, 0.3);
+    const double rise = world->CalcPartPose(0).translation().z() - z0;
+    if (pad == PadSize::kMedium) {
+      EXPECT_GT(rise, 0.14);
+    } else {
+      EXPECT_LT(rise, 0.01);
+      EXPECT_FALSE(world->gripper_state().part_attached);
+    }
+  }
+}
+
 TEST(ThesisPartsTest, TheVacuumFailsOnTheGearwheelTeeth) {
   auto world = OnTable("gearwheel", Eigen::Matrix3d::Identity());
   plants::GripperState seen;

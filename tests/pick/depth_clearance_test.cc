@@ -89,6 +89,24 @@ TEST(DepthClearanceTest, AToolAboveTheSeenSurfaceIsClearOneInsideItIsNot) {
   EXPECT_TRUE(checker.Check(WithFingers(PadAt({0.6, 0.3, kTop - 0.002}), 0.0), frame).clear);
 }
 
+// A 4 mm radius post 8 mm tall on a flat block's top at (0.6, 0.3).
+double PostOnABlock(double x, double y) { return std::hypot(x - 0.6, y - 0.3) < 0.004 ? kTop + 0.008 : kTop; }
+
+TEST(DepthClearanceTest, OnlyTheMountedCupIsChecked) {
+  const plants::CameraFrame frame = Capture(PostOnABlock, {kTop + 0.008, kTop, 0.0});
+  const DepthClearanceChecker checker(DefaultCellPlanner()->model());
+  // The pad's tip 1 mm above the block, 10 mm beside the post.
+  const Eigen::VectorXd q = WithFingers(PadAt({0.61, 0.3, kTop + 0.001}), 0.0);
+  // The 30 mm cup would cover the post; the 6 mm cup (and its 8 mm fitting) stands beside it.
+  const DepthClearanceResult large = checker.Check(q, frame, plants::PadSize::kLarge);
+  ASSERT_FALSE(large.clear);
+  EXPECT_EQ(large.link, "vacuum_pad_link");
+  const DepthClearanceResult small = checker.Check(q, frame, plants::PadSize::kSmall);
+  EXPECT_TRUE(small.clear) << small.Describe();
+  // No pad given: every cup counts (their envelope), as a tool that ignores the cups' names sees it.
+  EXPECT_FALSE(checker.Check(q, frame).clear);
+}
+
 TEST(DepthClearanceTest, NoDepthOrPointsOutsideTheImageAreFree) {
   const DepthClearanceChecker checker(DefaultCellPlanner()->model());
   plants::CameraFrame empty = Capture(LoneBox, {kTop, 0.0});

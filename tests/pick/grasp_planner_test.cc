@@ -132,6 +132,8 @@ TEST(GraspPlannerTest, ASmallPadInAPocketKeepsItsHolderOffTheWalls) {
   GraspPlannerConfig config;
   config.gripper = GripperPolicy::kSuctionOnly;
   config.pad = PadPolicy::kMedium;
+  // A gripper whose 10 mm cup sits flush in a 30 mm holder (models/ur10's cups have none).
+  config.pad_holder_radius = 0.015;
   perception::GraspCandidates candidates;
   // 8 mm off the pocket's middle line: the 10 mm pad fits there, but its 30 mm holder would land
   // on the wall 17 mm from the middle.
@@ -141,7 +143,7 @@ TEST(GraspPlannerTest, ASmallPadInAPocketKeepsItsHolderOffTheWalls) {
   ASSERT_TRUE(plans.ok()) << plans.message;
   EXPECT_EQ(plans.plans.front().pad, plants::PadSize::kMedium);
   EXPECT_LT(std::abs(plans.plans.front().p_RS.y() - 0.3), 0.0045);  // moved towards the middle
-  // Without the holder's check the pad stays where it was proposed.
+  // Without the holder's check (the default) the pad stays where it was proposed.
   config.pad_holder_radius = 0.0;
   const GraspPlans plain = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
   ASSERT_TRUE(plain.ok()) << plain.message;

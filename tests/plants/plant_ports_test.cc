@@ -39,5 +39,14 @@ TEST(PadSizeTest, ThesisDiametersAndNamesRoundTrip) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePadSize("XL"), std::invalid_argument, "'XL' is not one of L, M, S");
 }
 
+TEST(PlantPortsTest, CollisionShapesNamePadsByTheirSize) {
+  EXPECT_EQ(PadOfCollision("pad_L"), PadSize::kLarge);
+  EXPECT_EQ(PadOfCollision("pad_M"), PadSize::kMedium);
+  EXPECT_EQ(PadOfCollision("pad_S_fitting"), PadSize::kSmall);
+  for (const char* other : {"pad", "pad_", "pad_X", "pad_Lx", "tube", "", "Pad_L", "xpad_L"}) {
+    EXPECT_FALSE(PadOfCollision(other).has_value()) << other;
+  }
+}
+
 }  // namespace
 }  // namespace tracepick::plants

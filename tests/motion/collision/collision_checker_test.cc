@@ -88,7 +88,7 @@ TEST(CollisionCheckerTest, ToolDrivenIntoTheTableNamesTheLinksAndTable) {
   }
   std::set<std::string> names;
   for (const CollisionPair& pair : result.pairs) names.insert(pair.ToString());
-  EXPECT_EQ(names.count("vacuum_pad_link/pad vs table/#0"), 1u);  // both of the pad's shapes
+  EXPECT_EQ(names.count("vacuum_pad_link/pad_L vs table/#0"), 1u);  // the pad's shapes
   EXPECT_EQ(names.count("vacuum_pad_link/tube vs table/#0"), 1u);
   EXPECT_EQ(checker.MinimumDistance(q).distance, 0.0);
 
@@ -154,7 +154,7 @@ TEST(CollisionCheckerTest, GripperInsideTheBinHitsAWallBelowTheRimOnly) {
   EXPECT_FALSE(checker.IsInCollision(above)) << checker.CheckConfiguration(above).ToString();
   const DistanceResult clearance = checker.MinimumDistanceToEnvironment(above);
   EXPECT_NEAR(clearance.distance, 0.02, 1e-6);
-  EXPECT_EQ(clearance.pair.ToString(), "vacuum_pad_link/pad vs bin/wall_+x");
+  EXPECT_EQ(clearance.pair.ToString(), "vacuum_pad_link/pad_L vs bin/wall_+x");
   // Just below the rim it touches the wall again.
   EXPECT_TRUE(checker.IsInCollision(ToolDownAt({-0.60, kBinY, kRim + 0.005})));
 }
@@ -180,7 +180,8 @@ TEST(CollisionCheckerTest, ExtraAllowedPairsAndAttachedParts) {
   checker.AllowCollision("finger_left_link", "table");
   checker.AllowCollision("finger_right_link", "table");
   const CollisionResult result = checker.CheckConfiguration(q);
-  ASSERT_EQ(result.pairs.size(), 2u) << result.ToString();  // only the pad's two shapes remain
+  // Only the pad's shapes remain: its tube and every cup (this checker sees all three cups).
+  ASSERT_EQ(result.pairs.size(), 6u) << result.ToString();
   EXPECT_TRUE(result.pairs[0].Is("vacuum_pad_link", "table"));
 
   // A 6 cm part held between the jaws, centred on their tips (tcp): it moves with the gripper.
@@ -224,7 +225,7 @@ TEST(CollisionCheckerTest, MinimumDistanceToAKnownObstacle) {
   const DistanceResult d = checker.MinimumDistanceToEnvironment(q);
   ASSERT_TRUE(d.has_pair);
   EXPECT_NEAR(d.distance, 0.05, 1e-4);
-  EXPECT_EQ(d.pair.ToString(), "vacuum_pad_link/pad vs ball/#0");
+  EXPECT_EQ(d.pair.ToString(), "vacuum_pad_link/pad_L vs ball/#0");
   EXPECT_NEAR((d.p_R_a - tip).norm(), 0.0, 2e-3);  // on the pad's lower face, below the axis
   EXPECT_NEAR(d.p_R_b.z(), tip.z() - 0.05, 1e-4);
   EXPECT_NEAR(d.distance, (d.p_R_a - d.p_R_b).norm(), 1e-4);

@@ -1,5 +1,7 @@
 #include "tracepick/systems/motion/kinematics/robot_model.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -83,11 +85,21 @@ TEST(RobotModelTest, EveryBodyHasCollisionPrimitives) {
     ASSERT_FALSE(link.collisions.empty()) << link.name;
     for (const Shape& shape : link.collisions) EXPECT_NE(shape.geometry.type, GeometryType::kMesh) << link.name;
   }
-  const Shape& pad = model.GetLink("vacuum_pad_link").collisions.at(1);
-  EXPECT_EQ(pad.name, "pad");
-  EXPECT_EQ(pad.geometry.type, GeometryType::kCylinder);
-  EXPECT_DOUBLE_EQ(pad.geometry.radius, 0.015);  // the thesis's "Large" 30 mm pad
-  EXPECT_DOUBLE_EQ(pad.geometry.length, 0.012);
+  // The three interchangeable cups (thesis 4.2.1), each named for plants::PadOfCollision; every
+  // lip ends at tcp_s, 70 mm from the pad link's origin.
+  const std::vector<Shape>& pad_shapes = model.GetLink("vacuum_pad_link").collisions;
+  ASSERT_EQ(pad_shapes.size(), 6u);  // tube + L cup + M cup and fitting + S cup and fitting
+  const struct {
+    const char* name;
+    double radius;
+  } cups[] = {{"pad_L", 0.015}, {"pad_M", 0.005}, {"pad_S", 0.003}};  // 30, 10, 6 mm
+  for (const auto& cup : cups) {
+    const auto it = std::find_if(pad_shapes.begin(), pad_shapes.end(), [&](const Shape& s) { return s.name == cup.name; });
+    ASSERT_NE(it, pad_shapes.end()) << cup.name;
+    EXPECT_EQ(it->geometry.type, GeometryType::kCylinder);
+    EXPECT_DOUBLE_EQ(it->geometry.radius, cup.radius) << cup.name;
+    EXPECT_NEAR(it->X_LG.translation().z() + 0.5 * it->geometry.length, 0.070, 1e-12) << cup.name;
+  }
   const Shape& camera = model.GetLink("camera_mount_link").collisions.at(1);
   EXPECT_EQ(camera.geometry.type, GeometryType::kBox);
   EXPECT_TRUE(camera.geometry.box_size.isApprox(Eigen::Vector3d(0.025, 0.09, 0.025)));

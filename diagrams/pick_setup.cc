@@ -56,9 +56,13 @@ PickDiagramSetup MakePickDiagramSetup(const PickSimulationConfig& config, const 
   setup.sequencer = config.sequencer;
   setup.sequencer.period = control_period;
   setup.sequencer.ready_q = ready.q;
-  double largest = 0.0;
+  double largest = 0.0, heaviest = 0.0;
   for (const std::string& name : catalogue.names()) {
     largest = std::max(largest, catalogue.Get(name).visual_mesh.Bounds().sizes().maxCoeff());
+    heaviest = std::max(heaviest, catalogue.Get(name).mass);
+  }
+  if (std::isnan(setup.planner.min_pad_holding_force)) {
+    setup.planner.min_pad_holding_force = heaviest * cell.gravity.norm() * PickSimulationConfig::kPadForceSafety;
   }
   setup.sequencer.min_lift_z = std::max(setup.sequencer.min_lift_z, rim.z() + largest + 0.02);
   return setup;

@@ -1,6 +1,8 @@
 #include "tracepick/diagrams/pick_simulation_config.h"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -57,7 +59,9 @@ void PickSimulationConfig::Validate() const {
   if (!(obstacle_padding >= 0.0 && obstacle_padding <= 0.05)) {
     throw std::invalid_argument("motion.obstacle_padding must be in [0, 0.05] m, got " + std::to_string(obstacle_padding));
   }
-  planner.Validate();
+  pick::GraspPlannerConfig planner_check = planner;
+  if (std::isnan(planner_check.min_pad_holding_force)) planner_check.min_pad_holding_force = 0.0;  // auto
+  planner_check.Validate();
   pick::PickSequencerConfig sequencer_check = sequencer;
   sequencer_check.Validate();
   pen_operator.Validate();
@@ -126,7 +130,12 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(gripper, "suction_press", "gripper", &c.planner.suction_press);
   r.Get(gripper, "pad_flatness_rms", "gripper", &c.planner.pad_flatness_rms);
   r.Get(gripper, "jaw_force_n", "gripper", &c.sequencer.jaw_force_n);
-  r.Get(gripper, "min_pad_force_n", "gripper", &c.planner.min_pad_holding_force);
+  if (gripper && gripper["min_pad_force_n"] && gripper["min_pad_force_n"].IsScalar() &&
+      gripper["min_pad_force_n"].Scalar() == "auto") {
+    c.planner.min_pad_holding_force = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    r.Get(gripper, "min_pad_force_n", "gripper", &c.planner.min_pad_holding_force);
+  }
   r.Get(gripper, "max_roi_distance", "gripper", &c.planner.max_roi_distance);
   r.Get(gripper, "max_roi_surface_distance", "gripper", &c.planner.max_roi_surface_distance);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,16 @@ struct PickSimulationConfig {
   /// and a real controller's path deviates by millimetres. The floor is not padded (the pad
   /// meets parts lying on it).
   double obstacle_padding{0.01};
-  pick::GraspPlannerConfig planner;
+  /// planner.min_pad_holding_force NaN (the default; YAML `min_pad_force_n: auto`) = the
+  /// heaviest catalogue part's weight x kPadForceSafety: a vacuum gripper cannot weigh a part
+  /// before it lifts it, and a pad that cannot carry every part drops some in the transfer (the
+  /// 6 mm pad, 2.3 N, carried no 200 g motor in 1000 trials). floor_z NaN = the bin's floor.
+  pick::GraspPlannerConfig planner{[] {
+    pick::GraspPlannerConfig c;
+    c.min_pad_holding_force = std::numeric_limits<double>::quiet_NaN();
+    return c;
+  }()};
+  static constexpr double kPadForceSafety = 1.5;  ///< the lift's acceleration, and some peel moment
   pick::PickSequencerConfig sequencer;  ///< ready_q is computed (camera above the bin)
   /// The simulated operator. Its target defaults to kRandomFree ("free": any part a person
   /// can touch, so the trials cover every part a bin offers), not OperatorConfig's kTopmost.

@@ -87,7 +87,7 @@ void GraspPlannerConfig::Validate() const {
   RequirePositive("pad_flatness_rms", pad_flatness_rms);
   RequireNonNegative("pad_search_radius", pad_search_radius);
   RequirePositive("pad_search_step", pad_search_step);
-  RequireNonNegative("pad_holder_radius", pad_holder_radius);
+  RequireNonNegative("small_pad_room_radius", small_pad_room_radius);
   if (!(pad_weight_medium > 0.0 && pad_weight_medium <= 1.0 && pad_weight_small > 0.0 && pad_weight_small <= 1.0)) {
     throw std::invalid_argument("GraspPlannerConfig: pad_weight_medium and pad_weight_small must be in (0, 1], got " +
                                 std::to_string(pad_weight_medium) + " and " + std::to_string(pad_weight_small));
@@ -356,6 +356,10 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
       const GraspPoseResult solved = solver.Solve(u, v, frame.depth, frame.intrinsics, frame.X_RC);
       if (!solved.ok()) {
         failed = solved.reason();
+      } else if (solved.p_RT.z() < config_.floor_z + config_.floor_clearance) {
+        // Not a fit on a part: a wide pad searched around a small face (a motor standing on end)
+        // finds the floor beside it, and the smaller pads must still be tried on the face.
+        failed = "fits only on the bin floor";
       } else {
         const double share = solved.num_valid > 0 ? static_cast<double>(solved.num_inliers) / solved.num_valid : 0.0;
         const int misses = CountRimMisses(solved, r + config_.rim_margin, frame);
@@ -372,19 +376,19 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
       if (first_why.empty()) first_why = failed;
       return std::nullopt;
     };
-    // A pad as wide as its holder takes the first fit; a smaller one the fit whose holder circle
-    // misses the surface least, stopping at one that misses nowhere.
-    const bool narrower_than_holder = r + 1e-9 < config_.pad_holder_radius;
+    // A pad as wide as the room circle takes the first fit; a smaller one the fit whose room
+    // circle misses the surface least, stopping at one that misses nowhere.
+    const bool wants_room = r + 1e-9 < config_.small_pad_room_radius;
     std::optional<PadFit> best;
     int best_misses = 0;
     const auto consider = [&](double u, double v) {  // true: stop searching
       std::optional<PadFit> fit = fits(u, v);
       if (!fit) return false;
-      if (!narrower_than_holder) {
+      if (!wants_room) {
         best = std::move(fit);
         return true;
       }
-      const int misses = CountRimMisses(fit->solved, config_.pad_holder_radius + config_.rim_margin, frame);
+      const int misses = CountRimMisses(fit->solved, config_.small_pad_room_radius + config_.rim_margin, frame);
       // Farther positions must miss clearly less: a point or two is pixel rounding, not room.
       if (!best || misses < best_misses - 2) {
         best = std::move(fit);

@@ -98,13 +98,13 @@ struct GraspPlannerConfig {
   /// apart out to pad_search_radius (m) around it, 8 directions each; the nearest fit is used.
   double pad_search_radius{0.012};
   double pad_search_step{0.004};
-  /// For a gripper whose small cups sit flush in a wider holder (a 10 or 6 mm cup in a 30 mm
-  /// plate): that holder's radius (m). On a pocket's floor or beside a shaft an off-centre holder
-  /// lands on the wall, so a cup narrower than it is placed, among the positions it fits within
-  /// pad_search_radius, where the holder's circle (this radius + rim_margin) has the fewest points
-  /// off the surface (a farther one only when it misses at least 3 of rim_samples fewer).
-  /// 0 = off: every cup is its own holder, as in models/ur10 (its URDF gives each cup its shape).
-  double pad_holder_radius{0.0};
+  /// Room a small pad wants around it (m): a pad narrower than this is placed, among the
+  /// positions it fits within pad_search_radius, where this circle (+ rim_margin) has the fewest
+  /// points off the surface (a farther one only when it misses at least 3 of rim_samples fewer):
+  /// towards the middle of the face, nearer the part's centre of mass (less peel moment) and
+  /// away from a pocket's walls or a shaft. For a gripper whose small cups sit flush in a wider
+  /// holder it must be at least that holder's radius. 0 = off (the first position that fits).
+  double small_pad_room_radius{0.015};
   /// How the touched surface is told apart from its neighbours in the depth image (below).
   perception::SurfaceRegionOptions surface_region;
   /// Suction candidates' scores are multiplied by these for the pad that fits them, so a

@@ -115,16 +115,19 @@ TEST(ThesisPartsTest, TheLargePadLiftsEachFlatPartFromItsTopFace) {
   }
 }
 
-TEST(ThesisPartsTest, TheMediumPadLiftsTheMotorBesideItsShaft) {
-  // Standing on its body, flange and shaft up; the 10 mm pad on the flange next to the shaft.
-  const parts::PartType& motor = Catalogue().Get("motor");
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+// The motor standing on its body, flange and shaft up.
+Eigen::Matrix3d MotorShaftUp() {
   const Eigen::Vector3d* top = nullptr;
-  for (const Eigen::Vector3d& v : motor.visual_mesh.vertices) {
+  for (const Eigen::Vector3d& v : Catalogue().Get("motor").visual_mesh.vertices) {
     if (top == nullptr || v.z() > top->z()) top = &v;
   }
-  if (top->head<2>().norm() > 0.004) R = Flip();  // the highest point is not on the shaft: turn over
-  auto world = OnTable("motor", R);
+  // The highest point is not on the shaft: turn over.
+  return top->head<2>().norm() > 0.004 ? Flip() : Eigen::Matrix3d(Eigen::Matrix3d::Identity());
+}
+
+TEST(ThesisPartsTest, TheMediumPadLiftsTheMotorBesideItsShaft) {
+  // The 10 mm pad on the flange next to the shaft.
+  auto world = OnTable("motor", MotorShaftUp());
   EXPECT_NEAR(TopZ(*world), 0.045, 0.002);
   plants::GripperState seen;
   const double rise = VacuumLift(world.get(), {0.008, 0.0}, PadSize::kMedium, &seen);
@@ -139,16 +142,9 @@ TEST(ThesisPartsTest, TheMediumPadLiftsTheMotorBesideItsShaft) {
 // pad lifts the motor; the 6 mm one peels off as the lift loads it: the motor's weight 8 mm off
 // the pad, 0.016 N m, is more than its peel limit (2.3 N x 3 mm = 0.007 N m).
 TEST(ThesisPartsTest, SmallCupsGoDownBesideTheMotorShaftWhereTheLargeOneLandsOnIt) {
-  const parts::PartType& motor = Catalogue().Get("motor");
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d* top = nullptr;
-  for (const Eigen::Vector3d& v : motor.visual_mesh.vertices) {
-    if (top == nullptr || v.z() > top->z()) top = &v;
-  }
-  if (top->head<2>().norm() > 0.004) R = Flip();  // shaft up
   for (const PadSize pad : {PadSize::kMedium, PadSize::kSmall, PadSize::kLarge}) {
     SCOPED_TRACE(plants::PadName(pad));
-    auto world = OnTable("motor", R);
+    auto world = OnTable("motor", MotorShaftUp());
     const double flange = TopZ(*world) - 0.006;
     const Eigen::Vector2d xy = kSpot + Eigen::Vector2d(0.008, 0.0);
     GripperCommand command;

@@ -59,6 +59,13 @@ TEST(PickSetupTest, TheSetupLooksAtTheBinAndLiftsOverItsRim) {
   EXPECT_LT((setup.motion->CalcFramePose("tcp_s", place_q).translation() - config.sequencer.place_point_R).norm(), 1e-6);
   // The baseplate (190 mm) is the largest part: the lift clears the rim with it hanging below.
   EXPECT_GE(setup.sequencer.min_lift_z, rim.z() + 0.19 + 0.02 - 1e-6);
+  // It is also the heaviest (342 g): the weakest pad used carries 1.5 x its weight, so the 10 mm
+  // pad (6.3 N) is used and the 6 mm one (2.3 N) is not; a number in the config is kept.
+  EXPECT_NEAR(setup.planner.min_pad_holding_force, 0.342 * 9.81 * PickSimulationConfig::kPadForceSafety, 0.02);
+  PickSimulationConfig fixed = config;
+  fixed.planner.min_pad_holding_force = 1.0;
+  EXPECT_EQ(MakePickDiagramSetup(fixed, Model(), cell, catalogue, "ur10_default", cell.initial_q, 0.002).planner.min_pad_holding_force,
+            1.0);
   // An unreachable place point is an error naming it.
   config.sequencer.place_point_R = Eigen::Vector3d(3.0, 0.0, 0.5);
   TRACEPICK_EXPECT_THROWS_MESSAGE(

@@ -1,5 +1,7 @@
 #include "tracepick/diagrams/pick_simulation_config.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "tracepick/systems/framework/testing/expect_throws.h"
@@ -14,6 +16,17 @@ TEST(PickSimulationConfigTest, EmptyTextIsTheDefaultScenario) {
   EXPECT_EQ(c.model_precision, "fp32");
   EXPECT_FALSE(c.parallel_networks);
   EXPECT_EQ(c.planner.gripper, pick::GripperPolicy::kBestQuality);
+  EXPECT_TRUE(std::isnan(c.planner.min_pad_holding_force));  // auto: from the catalogue
+}
+
+TEST(PickSimulationConfigTest, TheWeakestPadIsAutoOrANumber) {
+  EXPECT_DOUBLE_EQ(ParsePickSimulationConfig("gripper: {min_pad_force_n: 4}\n", "a.yaml").planner.min_pad_holding_force, 4.0);
+  EXPECT_DOUBLE_EQ(ParsePickSimulationConfig("gripper: {min_pad_force_n: 0}\n", "a.yaml").planner.min_pad_holding_force, 0.0);
+  EXPECT_TRUE(std::isnan(ParsePickSimulationConfig("gripper: {min_pad_force_n: auto}\n", "a.yaml").planner.min_pad_holding_force));
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig("gripper: {min_pad_force_n: -1}\n", "a.yaml"), std::invalid_argument,
+                                  "min_pad_holding_force must be >= 0");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig("gripper: {min_pad_force_n: strong}\n", "a.yaml"),
+                                  std::invalid_argument, "gripper.min_pad_force_n");
 }
 
 TEST(PickSimulationConfigTest, ReadsEverySection) {

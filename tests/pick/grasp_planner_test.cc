@@ -1,6 +1,9 @@
 #include "tracepick/systems/pick/grasp_planner.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -127,24 +130,68 @@ plants::CameraFrame PocketFrame() {
   return frame;
 }
 
-TEST(GraspPlannerTest, ASmallPadInAPocketKeepsItsHolderOffTheWalls) {
+// A motor standing on end on the floor (z = 0) at (0.6, 0.3): a 28 x 28 mm flange 39 mm up,
+// its shaft (2.5 mm radius) 6 mm above that.
+plants::CameraFrame StandingMotorFrame() {
+  plants::CameraFrame frame;
+  frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
+  frame.X_RC = LookingDown(Eigen::Vector3d(0.6, 0.3, 0.039 + 0.45));
+  frame.depth = perception::DepthImage(frame.intrinsics.width(), frame.intrinsics.height());
+  for (int v = 0; v < frame.depth.height(); ++v) {
+    for (int u = 0; u < frame.depth.width(); ++u) {
+      const Eigen::Vector3d ray = frame.X_RC.linear() * frame.intrinsics.RayAtUnitDepth(u, v);
+      const Eigen::Vector3d o = frame.X_RC.translation();
+      double s = -o.z() / ray.z();  // the floor
+      for (const auto& [z, inside] : {std::pair<double, std::function<bool(double, double)>>{
+                                          0.045, [](double x, double y) { return std::hypot(x, y) < 0.0025; }},
+                                      {0.039, [](double x, double y) { return std::max(std::abs(x), std::abs(y)) < 0.014; }}}) {
+        const Eigen::Vector3d p = o + ((z - o.z()) / ray.z()) * ray;
+        if (inside(p.x() - 0.6, p.y() - 0.3)) {
+          s = (z - o.z()) / ray.z();
+          break;
+        }
+      }
+      frame.depth.set(u, v, static_cast<float>(s));
+    }
+  }
+  return frame;
+}
+
+// The operator touches the flange near its edge, 11 mm off the axis. No pad fits the flange
+// there; searched around the touched point, a small pad fits on the floor beside the motor,
+// where its 30 mm room circle lies flat best. That is not a fit on the part: it was taken, and
+// then the candidate was refused as "on the bin floor". Now the search goes on to the flange.
+TEST(GraspPlannerTest, APadFitOnTheFloorBesideASmallFaceDoesNotCount) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(StandingMotorFrame());
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  config.floor_z = 0.0;
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.611, 0.3, 0.039});
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home(), uv);
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  EXPECT_NE(plan.pad, plants::PadSize::kLarge);
+  EXPECT_NEAR(plan.p_RS.z(), 0.039, 0.002);  // on the flange
+}
+
+TEST(GraspPlannerTest, ASmallPadInAPocketMovesTowardsItsMiddle) {
   const auto frame = std::make_shared<const plants::CameraFrame>(PocketFrame());
   GraspPlannerConfig config;
   config.gripper = GripperPolicy::kSuctionOnly;
   config.pad = PadPolicy::kMedium;
-  // A gripper whose 10 mm cup sits flush in a 30 mm holder (models/ur10's cups have none).
-  config.pad_holder_radius = 0.015;
   perception::GraspCandidates candidates;
-  // 8 mm off the pocket's middle line: the 10 mm pad fits there, but its 30 mm holder would land
-  // on the wall 17 mm from the middle.
+  // 8 mm off the pocket's middle line: the 10 mm pad fits there, but the 30 mm room it wants
+  // around it would reach the wall 17 mm from the middle.
   const Eigen::Vector2d uv = PixelOf(*frame, {0.6, 0.308, 0.006});
   candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
   const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
   ASSERT_TRUE(plans.ok()) << plans.message;
   EXPECT_EQ(plans.plans.front().pad, plants::PadSize::kMedium);
   EXPECT_LT(std::abs(plans.plans.front().p_RS.y() - 0.3), 0.0045);  // moved towards the middle
-  // Without the holder's check (the default) the pad stays where it was proposed.
-  config.pad_holder_radius = 0.0;
+  // Without it the pad stays where it was proposed.
+  config.small_pad_room_radius = 0.0;
   const GraspPlans plain = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
   ASSERT_TRUE(plain.ok()) << plain.message;
   EXPECT_NEAR(plain.plans.front().p_RS.y(), 0.308, 0.002);

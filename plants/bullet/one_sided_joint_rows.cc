@@ -105,13 +105,15 @@ void OneSidedJointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, 
   setPosition(0, q - m_lowerBound);
   setPosition(1, m_upperBound - q);
   const int n = m_bodyA->getNumDofs() + 6;
-  btAlignedObjectArray<btScalar> jacobian;
-  jacobian.resize(n);
   for (int r = 0; r < getNumRows(); ++r) {
     const btScalar penetration = getPosition(r);
     if (penetration > 0) continue;  // not at this bound: no row (as Bullet)
     // Row 0 is +1 on the joint in Bullet's A Jacobian, row 1 is -1 in its B Jacobian: one side here.
-    for (int i = 0; i < n; ++i) jacobian[i] = jacobianA(r)[i] + jacobianB(r)[i];
+    btAlignedObjectArray<btScalar>& jacobian = jacobians_[r];
+    if (jacobian.size() != n) {
+      jacobian.resize(n);
+      for (int i = 0; i < n; ++i) jacobian[i] = jacobianA(r)[i] + jacobianB(r)[i];
+    }
 
     btMultiBodySolverConstraint& row = rows.expandNonInitializing();
     row.m_orgConstraint = this;

@@ -41,6 +41,10 @@ class OneSidedJointLimit final : public btMultiBodyJointLimitConstraint {
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
+
+ private:
+  // Per row, the joint's whole Jacobian (Bullet's A and B parts summed): fixed once finalized.
+  btAlignedObjectArray<btScalar> jacobians_[2];
 };
 
 }  // namespace tracepick::bullet

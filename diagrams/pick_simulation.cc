@@ -88,6 +88,9 @@ PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue
                                 cell_.servo.control_period, &place_q);
   cell_.initial_q = place_q;
   setup_.X_RP = config_.pen_operator.X_RP;
+  if (config_.SweetSpotIsAuto()) {
+    config_.pen_operator.sweet_spot_P = config_.pen_operator.X_RP.inverse() * cell_.bin.X_RB.translation();
+  }
   setup_.q_initial = place_q;
   setup_.camera_faults = config_.faults.camera;
   setup_.pen_dropout_probability = config_.faults.pen_dropout_probability;

@@ -64,7 +64,9 @@ void PickSimulationConfig::Validate() const {
   planner_check.Validate();
   pick::PickSequencerConfig sequencer_check = sequencer;
   sequencer_check.Validate();
-  pen_operator.Validate();
+  tracepen::OperatorConfig operator_check = pen_operator;
+  if (SweetSpotIsAuto()) operator_check.sweet_spot_P.setZero();
+  operator_check.Validate();
   faults.camera.Validate();
   RequireProbability("pen_dropout", faults.pen_dropout_probability);
   RequireProbability("vacuum_leak", faults.vacuum_leak_probability);
@@ -174,8 +176,8 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(seq, "recapture_after_drop", "sequencer", &c.sequencer.recapture_after_drop);
 
   const YAML::Node op = root["operator"];
-  r.Keys(op, "operator", {"target", "placement_sigma_m", "tracker_sigma_m", "tracker_sigma_per_m", "reaction_time_s",
-                          "touch_time_s", "edge_margin_m"});
+  r.Keys(op, "operator", {"target", "placement_sigma_m", "tracker_sigma_m", "tracker_sigma_per_m", "sweet_spot",
+                          "reaction_time_s", "touch_time_s", "edge_margin_m"});
   if (op && op["target"]) {
     r.Get(op, "target", "operator", &text_value);
     if (text_value == "topmost") {
@@ -191,6 +193,11 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(op, "placement_sigma_m", "operator", &c.pen_operator.placement_sigma_m);
   r.Get(op, "tracker_sigma_m", "operator", &c.pen_operator.tracker_sigma_m);
   r.Get(op, "tracker_sigma_per_m", "operator", &c.pen_operator.tracker_sigma_per_m);
+  if (op && op["sweet_spot"] && op["sweet_spot"].IsScalar() && op["sweet_spot"].Scalar() == "auto") {
+    c.pen_operator.sweet_spot_P = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  } else {
+    r.GetVec3(op, "sweet_spot", "operator", &c.pen_operator.sweet_spot_P);
+  }
   r.Get(op, "reaction_time_s", "operator", &c.pen_operator.reaction_time_s);
   r.Get(op, "touch_time_s", "operator", &c.pen_operator.touch_time_s);
   r.Get(op, "edge_margin_m", "operator", &c.pen_operator.edge_margin_m);

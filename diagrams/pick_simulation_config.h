@@ -73,11 +73,16 @@ struct PickSimulationConfig {
   pick::PickSequencerConfig sequencer;  ///< ready_q is computed (camera above the bin)
   /// The simulated operator. Its target defaults to kRandomFree ("free": any part a person
   /// can touch, so the trials cover every part a bin offers), not OperatorConfig's kTopmost.
+  /// sweet_spot_P NaN (the default; YAML `sweet_spot: auto`) = the centre of the bin's floor: the
+  /// lighthouse stations are set up around the work area, so the tracker is best there (its
+  /// error grows with the distance from that point, OperatorConfig::tracker_sigma_per_m).
   tracepen::OperatorConfig pen_operator{[] {
     tracepen::OperatorConfig c;
     c.policy = tracepen::TargetPolicy::kRandomFree;
+    c.sweet_spot_P = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     return c;
   }()};
+  bool SweetSpotIsAuto() const { return pen_operator.sweet_spot_P.array().isNaN().any(); }
   FaultConfig faults;
   double trial_timeout{60.0};     ///< s of simulated time per trial
   double place_tolerance{0.15};   ///< m: a part this close (in x, y) to the place point was placed

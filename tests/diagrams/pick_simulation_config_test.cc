@@ -29,6 +29,18 @@ TEST(PickSimulationConfigTest, TheWeakestPadIsAutoOrANumber) {
                                   std::invalid_argument, "gripper.min_pad_force_n");
 }
 
+TEST(PickSimulationConfigTest, TheTrackersSweetSpotIsAutoOrAPoint) {
+  EXPECT_TRUE(PickSimulationConfig{}.SweetSpotIsAuto());
+  EXPECT_TRUE(ParsePickSimulationConfig("operator: {sweet_spot: auto}\n", "a.yaml").SweetSpotIsAuto());
+  const PickSimulationConfig placed = ParsePickSimulationConfig("operator: {sweet_spot: [0.7, 0.1, 0.02]}\n", "a.yaml");
+  EXPECT_FALSE(placed.SweetSpotIsAuto());
+  EXPECT_EQ(placed.pen_operator.sweet_spot_P, Eigen::Vector3d(0.7, 0.1, 0.02));
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig("operator: {sweet_spot: [0.7, 0.1]}\n", "a.yaml"),
+                                  std::invalid_argument, "operator.sweet_spot");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig("operator: {sweet_spot: centre}\n", "a.yaml"),
+                                  std::invalid_argument, "operator.sweet_spot");
+}
+
 TEST(PickSimulationConfigTest, ReadsEverySection) {
   const PickSimulationConfig c = ParsePickSimulationConfig(
       "policy: analytic\n"

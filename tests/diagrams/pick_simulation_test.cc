@@ -37,5 +37,20 @@ TEST(PickSimulationTest, WithoutAPoolEveryTrialSettlesItsOwnScene) {
   EXPECT_FALSE(SameScene(*fresh.SceneForTrial(3), *fresh.SceneForTrial(1)));
 }
 
+// The tracker is most exact at its stations' sweet spot. By default the stations are set up
+// around the work area: the sweet spot is the centre of the bin's floor, and the lighthouse
+// error there is tracker_sigma_m alone. A sweet spot given in the config is kept.
+TEST(PickSimulationTest, TheTrackerIsBestAtTheBinUnlessTheConfigSaysWhere) {
+  const parts::PartCatalogue catalogue = parts::PartCatalogue::LoadDefault();
+  const PickSimulation simulation(SmallBins(1), catalogue, 3);
+  const Eigen::Vector3d bin_floor = simulation.cell().bin.X_RB.translation();
+  EXPECT_TRUE(simulation.config().pen_operator.sweet_spot_P.isApprox(bin_floor, 1e-12))
+      << simulation.config().pen_operator.sweet_spot_P.transpose();
+  EXPECT_GT(bin_floor.norm(), 0.5);  // not the robot base, where the tracker frame starts
+  PickSimulationConfig placed = SmallBins(1);
+  placed.pen_operator.sweet_spot_P = Eigen::Vector3d(0.2, 0.1, 0.0);
+  EXPECT_EQ(PickSimulation(placed, catalogue, 3).config().pen_operator.sweet_spot_P, Eigen::Vector3d(0.2, 0.1, 0.0));
+}
+
 }  // namespace
 }  // namespace tracepick::diagrams

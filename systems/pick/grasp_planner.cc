@@ -87,6 +87,10 @@ void GraspPlannerConfig::Validate() const {
   RequirePositive("pad_flatness_rms", pad_flatness_rms);
   RequireNonNegative("pad_search_radius", pad_search_radius);
   RequirePositive("pad_search_step", pad_search_step);
+  if (pad_search_directions < 1) {
+    throw std::invalid_argument("GraspPlannerConfig: pad_search_directions must be >= 1, got " +
+                                std::to_string(pad_search_directions));
+  }
   RequireNonNegative("small_pad_room_radius", small_pad_room_radius);
   if (!(pad_weight_medium > 0.0 && pad_weight_medium <= 1.0 && pad_weight_small > 0.0 && pad_weight_small <= 1.0)) {
     throw std::invalid_argument("GraspPlannerConfig: pad_weight_medium and pad_weight_small must be in (0, 1], got " +
@@ -400,8 +404,8 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
     if (!done && px_per_m > 0.0 && config_.pad_search_radius > 0.0) {
       for (double ring = config_.pad_search_step; !done && ring <= config_.pad_search_radius + 1e-9;
            ring += config_.pad_search_step) {
-        for (int k = 0; k < 8 && !done; ++k) {
-          const double a = M_PI / 4.0 * k;
+        for (int k = 0; k < config_.pad_search_directions && !done; ++k) {
+          const double a = 2.0 * M_PI * k / config_.pad_search_directions;
           done = consider(c.u + ring * px_per_m * std::cos(a), c.v + ring * px_per_m * std::sin(a));
         }
       }
@@ -429,7 +433,7 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
   plan.X_RT = MovedAlongZ(solved.X_RT, config_.suction_press);
   plan.X_RT_pre = MovedAlongZ(solved.X_RT, -config_.pre_grasp_distance);
   std::string motion_why;
-  if (FinishPlan(q, /*free_yaw=*/true, frame, &plan, &motion_why)) return plan;
+  if (FinishPlan(q, Yaw::kFree, frame, &plan, &motion_why)) return plan;
   // Blocked (a bin wall or a part next to the target): tilt the approach about the pad centre,
   // within what the pad's seal tolerates, in a few directions.
   for (int k = 0; k < config_.suction_tilt_directions && config_.suction_max_tilt > 0.0; ++k) {
@@ -440,7 +444,7 @@ std::optional<GraspPlan> GraspPlanner::PlanSuction(const perception::SuctionCand
     tilted.X_RT = MovedAlongZ(X_RS, config_.suction_press);
     tilted.X_RT_pre = MovedAlongZ(X_RS, -config_.pre_grasp_distance);
     std::string tilted_why;
-    if (FinishPlan(q, /*free_yaw=*/true, frame, &tilted, &tilted_why)) return tilted;
+    if (FinishPlan(q, Yaw::kFree, frame, &tilted, &tilted_why)) return tilted;
   }
   *why = std::string("pad ") + plants::PadName(fit.pad) + ": " + motion_why;
   return std::nullopt;
@@ -522,40 +526,57 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
   const Eigen::Vector3d n = solved.normal_R;
   // Grip depth: the fingers go down beside the part as far as the depth image shows free space
   // at their landing spots (a hole counts as free), at most jaw_max_grip_depth.
-  double grip_depth = config_.jaw_max_grip_depth;
+  double finger_depth = config_.jaw_max_grip_depth;
   for (const double side : {-1.0, 1.0}) {
     const std::optional<Eigen::Vector3d> below = SeenOnRay(solved.p_RT + side * (0.5 * opening + 0.005) * closing, frame);
-    if (below) grip_depth = std::min(grip_depth, -(*below - solved.p_RT).dot(n) - config_.jaw_floor_clearance);
+    if (below) finger_depth = std::min(finger_depth, -(*below - solved.p_RT).dot(n) - config_.jaw_floor_clearance);
   }
   // The solver's x axis is the closing direction; the fingers of the UR10 model close along the
   // tcp frame's y axis: turn the target by -90 deg about z. The grip goes no deeper than leaves the
   // vacuum pad beside the fingers (its lip reaches lower than their tips) clear of what the depth
-  // image shows under it: the floor beside a low part.
+  // image shows under it: the floor beside a low part, a bin wall, the far end of a long part.
+  // Turned half a turn, the jaw grips the same but has the pad on the other side.
   const Eigen::Isometry3d X_tcp0 = solved.X_RT * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d pad_tip = (X_tcp0 * X_TS_).translation();
-  if (const std::optional<Eigen::Vector3d> below = SeenOnRay(pad_tip, frame)) {
-    grip_depth = std::min(grip_depth, (pad_tip - *below).dot(n) - config_.jaw_floor_clearance);
+  const Eigen::Isometry3d X_turned = X_tcp0 * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+  const auto depth_with_pad = [&](const Eigen::Isometry3d& X_tcp) {
+    const Eigen::Vector3d pad_tip = (X_tcp * X_TS_).translation();
+    const std::optional<Eigen::Vector3d> below = SeenOnRay(pad_tip, frame);
+    return below ? std::min(finger_depth, (pad_tip - *below).dot(n) - config_.jaw_floor_clearance) : finger_depth;
+  };
+  const double depth = depth_with_pad(X_tcp0), depth_turned = depth_with_pad(X_turned);
+  const auto make = [&](const Eigen::Isometry3d& X_tcp, double grip_depth, Yaw yaw) -> std::optional<GraspPlan> {
+    GraspPlan plan;
+    plan.tool = GraspTool::kJaw;
+    plan.candidate = index;
+    plan.u = c.u;
+    plan.v = c.v;
+    plan.theta = theta;
+    plan.quality = c.quality;
+    plan.p_RS = solved.p_RT;
+    plan.normal_R = n;
+    plan.jaw_opening_m = std::max(opening, 0.005);
+    plan.grip_depth_m = grip_depth;
+    plan.X_RT = MovedAlongZ(X_tcp, grip_depth);
+    plan.X_RT_pre = MovedAlongZ(X_tcp, -config_.pre_grasp_distance);
+    if (!FinishPlan(q, yaw, frame, &plan, why)) return std::nullopt;
+    return plan;
+  };
+  const double least = config_.jaw_min_grip_depth;
+  if (depth >= least) {
+    // The IK takes the half turn nearest the arm; its pad must have the room too.
+    std::optional<GraspPlan> plan = make(X_tcp0, depth, Yaw::kHalfTurn);
+    if (!plan) return std::nullopt;
+    const bool turned = plan->X_RT.linear().col(0).dot(X_tcp0.linear().col(0)) < 0.0;
+    if (!turned || depth_turned >= depth - 1e-9) return plan;
+    if (depth_turned >= least) {
+      if (auto shallower = make(X_turned, depth_turned, Yaw::kExact)) return shallower;
+    }
+    return make(X_tcp0, depth, Yaw::kExact);
   }
-  if (grip_depth < config_.jaw_min_grip_depth) {
-    *why = "no room for the fingers beside the part, or for the pad beside them (" + Mm(std::max(grip_depth, 0.0)) +
-           " deep)";
-    return std::nullopt;
-  }
-  GraspPlan plan;
-  plan.tool = GraspTool::kJaw;
-  plan.candidate = index;
-  plan.u = c.u;
-  plan.v = c.v;
-  plan.theta = theta;
-  plan.quality = c.quality;
-  plan.p_RS = solved.p_RT;
-  plan.normal_R = n;
-  plan.jaw_opening_m = std::max(opening, 0.005);
-  plan.grip_depth_m = grip_depth;
-  plan.X_RT = MovedAlongZ(X_tcp0, grip_depth);
-  plan.X_RT_pre = MovedAlongZ(X_tcp0, -config_.pre_grasp_distance);
-  if (!FinishPlan(q, /*free_yaw=*/false, frame, &plan, why)) return std::nullopt;
-  return plan;
+  if (depth_turned >= least) return make(X_turned, depth_turned, Yaw::kExact);
+  *why = "no room for the fingers beside the part, or for the pad beside them (" +
+         Mm(std::max({depth, depth_turned, 0.0})) + " deep, either way round)";
+  return std::nullopt;
 }
 
 std::optional<double> GraspPlanner::MeasureJawWidth(const GraspPoseResult& solved, const plants::CameraFrame& frame) const {
@@ -596,6 +617,8 @@ std::optional<double> GraspPlanner::MeasureJawWidth(const GraspPoseResult& solve
 int GraspPlanner::CountRimMisses(const GraspPoseResult& solved, double radius, const plants::CameraFrame& frame) const {
   const Eigen::Vector3d x = solved.X_RT.linear().col(0), y = solved.X_RT.linear().col(1);
   int misses = 0;
+  std::vector<double> heights;  // of the seen rim points above the fitted plane, m
+  heights.reserve(static_cast<size_t>(config_.rim_samples));
   for (int k = 0; k < config_.rim_samples; ++k) {
     const double a = 2.0 * M_PI * k / config_.rim_samples;
     const Eigen::Vector3d rim = solved.p_RT + radius * (std::cos(a) * x + std::sin(a) * y);
@@ -611,20 +634,31 @@ int GraspPlanner::CountRimMisses(const GraspPoseResult& solved, double radius, c
       continue;
     }
     const Eigen::Vector3d seen = perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
-    if (std::abs((seen - solved.p_RT).dot(solved.normal_R)) > config_.rim_tolerance) ++misses;
+    heights.push_back((seen - solved.p_RT).dot(solved.normal_R));
+  }
+  if (heights.empty()) return misses;
+  // Measured from the plane through the rim's median point, not through the pad's centre: the
+  // plant's seal test fits a plane to the rim, so a lip on a curved side (a lying motor) seals
+  // although its rim dips below the tangent plane; a rim that runs off an edge still misses.
+  std::vector<double> sorted = heights;
+  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  const double offset = *middle;
+  for (const double h : heights) {
+    if (std::abs(h - offset) > config_.rim_tolerance) ++misses;
   }
   return misses;
 }
 
-bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame,
+bool GraspPlanner::FinishPlan(const motion::Vector6d& q, Yaw yaw, const plants::CameraFrame& frame,
                               GraspPlan* plan, std::string* why) const {
   GraspPlan first = *plan;
   bool solved = false;
-  if (FinishPlanAtYaw(q, free_yaw, frame, &first, &solved, why)) {
+  if (FinishPlanAtYaw(q, yaw, frame, &first, &solved, why)) {
     *plan = std::move(first);
     return true;
   }
-  if (!free_yaw || !solved) return false;
+  if (yaw != Yaw::kFree || !solved) return false;
   // The IK's yaw (nearest the arm's) reaches the pose, but its approach or the seen scene refuses
   // it (fingers or camera in a housing's cavity wall, on a neighbour): a pad does not care
   // about its yaw, so the other yaw samples are tried, nearest first.
@@ -638,7 +672,7 @@ bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, const pl
       turned.X_RT.linear() = first.X_RT.linear() * yaw;
       std::string ignored;
       bool ik = false;
-      if (FinishPlanAtYaw(q, /*free_yaw=*/false, frame, &turned, &ik, &ignored)) {
+      if (FinishPlanAtYaw(q, Yaw::kExact, frame, &turned, &ik, &ignored)) {
         *plan = std::move(turned);
         return true;
       }
@@ -648,11 +682,9 @@ bool GraspPlanner::FinishPlan(const motion::Vector6d& q, bool free_yaw, const pl
   return false;
 }
 
-bool GraspPlanner::FinishPlanAtYaw(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame,
+bool GraspPlanner::FinishPlanAtYaw(const motion::Vector6d& q, Yaw yaw, const plants::CameraFrame& frame,
                                    GraspPlan* plan, bool* solved, std::string* why) const {
-  // A fixed yaw for the pad (the retries of FinishPlan) is exact; the jaw may turn half a turn.
-  const bool symmetric_yaw = !free_yaw && plan->tool != GraspTool::kSuction;
-  const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, free_yaw, symmetric_yaw);
+  const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, yaw == Yaw::kFree, yaw == Yaw::kHalfTurn);
   *solved = pre.ok;
   if (!pre.ok) {
     *why = "pre-grasp pose: " + pre.reason;

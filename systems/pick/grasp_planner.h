@@ -95,9 +95,11 @@ struct GraspPlannerConfig {
   /// Fewest plane inliers, as a share of the disc's valid depths, for a flat pad disc.
   double pad_min_inlier_share{0.9};
   /// When the pad does not fit at the candidate's pixel, it is tried on rings pad_search_step
-  /// apart out to pad_search_radius (m) around it, 8 directions each; the nearest fit is used.
+  /// apart out to pad_search_radius (m) around it, pad_search_directions each; the nearest fit
+  /// is used.
   double pad_search_radius{0.012};
   double pad_search_step{0.004};
+  int pad_search_directions{8};
   /// Room a small pad wants around it (m): a pad narrower than this is placed, among the
   /// positions it fits within pad_search_radius, where this circle (+ rim_margin) has the fewest
   /// points off the surface (a farther one only when it misses at least 3 of rim_samples fewer):
@@ -221,12 +223,15 @@ class GraspPlanner final : public systems::LeafSystem {
   std::optional<GraspPlan> PlanJawOpening(const perception::GraspCandidate& c, int index, const GraspPoseResult& solved,
                                           double theta, double opening, const plants::CameraFrame& frame,
                                           const motion::Vector6d& q, std::string* why) const;
-  /// IK at the pre-grasp pose, the approach and the scene check; with free_yaw, when the IK's
+  /// How far the IK may turn the tool about its axis: not at all, half a turn (the jaw is
+  /// symmetric but for the pad beside it), or any yaw (a pad).
+  enum class Yaw { kExact, kHalfTurn, kFree };
+  /// IK at the pre-grasp pose, the approach and the scene check; with Yaw::kFree, when the IK's
   /// yaw fails after the IK, the other yaws in turn.
-  bool FinishPlan(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame, GraspPlan* plan,
+  bool FinishPlan(const motion::Vector6d& q, Yaw yaw, const plants::CameraFrame& frame, GraspPlan* plan,
                   std::string* why) const;
-  /// FinishPlan at the plan's yaw (or the IK's, with free_yaw); `solved`: the IK succeeded.
-  bool FinishPlanAtYaw(const motion::Vector6d& q, bool free_yaw, const plants::CameraFrame& frame, GraspPlan* plan,
+  /// FinishPlan at the plan's yaw (or the IK's choice within `yaw`); `solved`: the IK succeeded.
+  bool FinishPlanAtYaw(const motion::Vector6d& q, Yaw yaw, const plants::CameraFrame& frame, GraspPlan* plan,
                        bool* solved, std::string* why) const;
   /// The tool's clearance from the seen scene on the way from q (the arm now) to q_pre, there,
   /// and along the approach (the last `unchecked` metres excluded, where the pad meets the part).

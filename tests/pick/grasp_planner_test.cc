@@ -240,6 +240,30 @@ TEST(GraspPlannerTest, RefusesAJawPickWhereThePadWouldHitThePart) {
   EXPECT_NE(plans.message.find("vacuum_pad_link would be"), std::string::npos) << plans.message;
 }
 
+// Near either end of an 80 mm bar the jaw grips across it with the pad beside the fingers
+// beyond the near end: turned the other way, the pad (10 mm below the fingertips) would land on
+// the bar. Whichever half-turn the closing direction gives first, the planner takes the one the
+// pad has room at.
+TEST(GraspPlannerTest, TheJawTurnsHalfATurnToPutThePadBesideTheNearEnd) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(BoxFrame(0.08, 0.02));
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kJawOnly;
+  config.jaw_angle_step = 0.0;  // the proposed closing direction only (15 deg off, the pad clears the bar too)
+  const GraspPlanner planner(DefaultCellPlanner(), config);
+  for (const double end : {1.0, -1.0}) {
+    const double x = 0.6 + end * 0.025;  // 15 mm from the end
+    const Eigen::Vector2d uv = PixelOf(*frame, {x, 0.3, 0.03});
+    perception::GraspCandidates candidates;
+    candidates.grasp.push_back({true, uv.x(), uv.y(), M_PI / 2, 0.02 * frame->intrinsics.fx() / 0.45, 0.8});
+    const GraspPlans plans = planner.Plan(candidates, frame, Home());
+    ASSERT_TRUE(plans.ok()) << "end " << end << ": " << plans.message;
+    const GraspPlan& plan = plans.plans.front();
+    const Eigen::Vector3d pad = DefaultCellPlanner()->CalcFramePose("tcp_s", plan.approach.back()).translation();
+    EXPECT_GT(end * (pad.x() - 0.6), 0.04 + 0.015) << "end " << end << ": the pad is over the bar at " << pad.transpose();
+    EXPECT_GT(plan.grip_depth_m, 0.01) << "end " << end;
+  }
+}
+
 // A candidate 10 mm from the edge of a 60 x 60 mm top: the 30 mm pad does not fit there, but a
 // few millimetres inwards; the planner moves it there rather than taking the 10 mm pad.
 TEST(GraspPlannerTest, MovesTheLargePadInwardsWhereItFits) {
@@ -295,10 +319,9 @@ TEST(GraspPlannerTest, RanksACandidateTheLargePadFitsFirst) {
   EXPECT_NEAR(plans.plans[1].score, 0.9 * config.pad_weight_medium, 1e-9);
 }
 
-// A 28 mm cylinder 35 mm long (the motor's body) lying on the table at (0.6, 0.3), its axis
-// along R's y: exact depth from the camera 0.45 m above its top.
-plants::CameraFrame CylinderFrame() {
-  constexpr double r = 0.014;
+// A cylinder of radius r (28 mm: the motor's body), 35 mm long, lying on the table at
+// (0.6, 0.3), its axis along R's y: exact depth from the camera 0.45 m above its top.
+plants::CameraFrame CylinderFrame(double r = 0.014) {
   plants::CameraFrame frame;
   frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
   frame.X_RC = LookingDown(Eigen::Vector3d(0.6, 0.3, 2 * r + 0.45));
@@ -345,6 +368,34 @@ TEST(GraspPlannerTest, TurnsTheJawAcrossALyingCylinderAndMeasuresItsWidth) {
   config.jaw_angle_step = 0.0;
   const GraspPlans fixed = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
   EXPECT_EQ(fixed.status, GraspPlans::Status::kNoFeasible) << "the oblique jaw was planned";
+}
+
+// The 10 mm pad on top of a lying 24 mm cylinder: its rim, checked 6.5 mm out, lies 1.9 mm below
+// the tangent plane across the axis and on it along the axis. The plant's seal test fits a
+// plane to the rim (within 2 mm: a lip seals on that), so the planner measures the rim from the
+// plane through its median point too; from the tangent plane, 7 rim points missed.
+TEST(GraspPlannerTest, TheSmallPadFitsOnACurvedSideItsLipSealsOn) {
+  const auto frame = std::make_shared<const plants::CameraFrame>(CylinderFrame(0.012));
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  config.min_pad_holding_force = 5.0;  // the 6 mm pad is out, as in the pick diagram
+  config.pad_search_radius = 0.0;      // the pad at the candidate, or nowhere
+  const Eigen::Vector3d top(0.6, 0.3, 0.024);
+  const Eigen::Vector2d uv = PixelOf(*frame, top);
+  perception::GraspCandidates candidates;
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  EXPECT_EQ(plans.plans.front().pad, plants::PadSize::kMedium);
+  EXPECT_NEAR(plans.plans.front().p_RS.z(), 0.024, 0.001);
+  // A step is not a curve: the same pad half on a box top and half on the table beyond its edge.
+  const auto step = std::make_shared<const plants::CameraFrame>(BoxFrame(0.06, 0.02));
+  const Eigen::Vector2d edge = PixelOf(*step, Eigen::Vector3d(0.6, 0.3 + 0.008, 0.03));
+  perception::GraspCandidates on_edge;
+  on_edge.suction.push_back({true, edge.x(), edge.y(), 0.9});
+  config.pad = PadPolicy::kMedium;
+  const GraspPlans refused = GraspPlanner(DefaultCellPlanner(), config).Plan(on_edge, step, Home());
+  EXPECT_FALSE(refused.ok()) << "a pad over the box's edge was planned";
 }
 
 // The operator touched one end of a 120 x 40 mm box top; the candidate lies 60 mm off, at its
@@ -479,6 +530,10 @@ TEST(GraspPlannerTest, RejectsBadConfig) {
   config.max_roi_surface_distance = -0.01;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
                                   "max_roi_surface_distance");
+  config = GraspPlannerConfig{};
+  config.pad_search_directions = 0;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
+                                  "pad_search_directions must be >= 1");
   config = GraspPlannerConfig{};
   config.jaw_angle_step = -0.1;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "jaw_angle_step");

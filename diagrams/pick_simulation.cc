@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "tracepick/common/frames.h"
 #include "tracepick/common/random_generator.h"
 #include "tracepick/diagrams/pick_setup.h"
 #include "tracepick/perception/fcn/fcn_predictor.h"
@@ -82,7 +83,8 @@ PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue
   meshes_ = tracepen::MeshesFromCatalogue(catalogue_);
 
   const motion::RobotModel model = motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf"));
-  // Each trial starts where the previous cycle ended: the suction TCP at the place point.
+  // Each trial starts where the previous cycle ended: the suction TCP at the place point (with
+  // touch_ahead, below: where the previous cycle asked for this touch).
   motion::Vector6d place_q;
   setup_ = MakePickDiagramSetup(config_, model, cell_, catalogue_, config_.joint_limits, cell_.initial_q,
                                 cell_.servo.control_period, &place_q);
@@ -92,6 +94,15 @@ PickSimulation::PickSimulation(PickSimulationConfig config, parts::PartCatalogue
     config_.pen_operator.sweet_spot_P = config_.pen_operator.X_RP.inverse() * cell_.bin.X_RB.translation();
   }
   setup_.q_initial = place_q;
+  if (setup_.sequencer.touch_ahead) {
+    // Where a touch-ahead cycle asks for the next touch: its part lifted clear above the bin.
+    Eigen::Vector3d over_bin = cell_.bin.X_RB.translation();
+    over_bin.z() = setup_.sequencer.min_lift_z;
+    const pick::FrameIk clear = setup_.motion->Solve("tcp_s", LookingDown(over_bin), place_q, true);
+    if (!clear.ok) throw std::runtime_error("the lift's end above the bin is unreachable: " + clear.reason);
+    cell_.initial_q = setup_.q_initial = clear.q;
+    setup_.sequencer.begin_with_previous_transfer = true;
+  }
   setup_.camera_faults = config_.faults.camera;
   setup_.pen_dropout_probability = config_.faults.pen_dropout_probability;
   predictor_ = MakeFcnPredictor(config_, setup_);

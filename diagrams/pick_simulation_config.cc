@@ -162,7 +162,7 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   const YAML::Node seq = root["sequencer"];
   r.Keys(seq, "sequencer", {"max_attempts", "max_touches", "max_captures", "touch_timeout", "seal_timeout",
                             "jaw_close_timeout", "jaw_settle_time", "jaw_loss_time", "settle_time", "release_time",
-                            "recapture_after_drop"});
+                            "recapture_after_drop", "touch_ahead"});
   r.Get(seq, "max_attempts", "sequencer", &c.sequencer.max_attempts);
   r.Get(seq, "max_touches", "sequencer", &c.sequencer.max_touches);
   r.Get(seq, "max_captures", "sequencer", &c.sequencer.max_captures);
@@ -174,6 +174,7 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(seq, "settle_time", "sequencer", &c.sequencer.settle_time);
   r.Get(seq, "release_time", "sequencer", &c.sequencer.release_time);
   r.Get(seq, "recapture_after_drop", "sequencer", &c.sequencer.recapture_after_drop);
+  r.Get(seq, "touch_ahead", "sequencer", &c.sequencer.touch_ahead);
 
   const YAML::Node op = root["operator"];
   r.Keys(op, "operator", {"target", "placement_sigma_m", "tracker_sigma_m", "tracker_sigma_per_m", "sweet_spot",

@@ -70,7 +70,15 @@ struct PickSimulationConfig {
     return c;
   }()};
   static constexpr double kPadForceSafety = 1.5;  ///< the lift's acceleration, and some peel moment
-  pick::PickSequencerConfig sequencer;  ///< ready_q is computed (camera above the bin)
+  /// ready_q is computed (camera above the bin). touch_ahead defaults to true here: the operator
+  /// touches the next part while the robot carries the last one away, so every trial starts
+  /// where such a cycle asks for its touch (PickSimulation: the arm over the bin, the previous
+  /// part still to place) and its time ends when its own part clears the bin.
+  pick::PickSequencerConfig sequencer{[] {
+    pick::PickSequencerConfig c;
+    c.touch_ahead = true;
+    return c;
+  }()};
   /// The simulated operator. Its target defaults to kRandomFree ("free": any part a person
   /// can touch, so the trials cover every part a bin offers), not OperatorConfig's kTopmost.
   /// sweet_spot_P NaN (the default; YAML `sweet_spot: auto`) = the centre of the bin's floor: the

@@ -4,7 +4,9 @@ namespace tracepick::diagrams {
 
 void CopyOutcome(const pick::PickOutcome& outcome, double now, PickTrialRecord* record) {
   PickTrialRecord& r = *record;
-  r.cycle_time_s = (outcome.done ? outcome.end_time : now) - outcome.start_time;
+  // From the touch request to the next one (PickOutcome::cycle_time), or to now when cut off.
+  r.cycle_time_s = outcome.done ? outcome.cycle_time()
+                                : (outcome.next_touch_time ? *outcome.next_touch_time : now) - outcome.start_time;
   r.attempts = outcome.attempts;
   r.phases = outcome.phases;
   if (!outcome.done) r.phases.emplace_back(pick::PickPhaseName(outcome.phase), now - outcome.start_time);

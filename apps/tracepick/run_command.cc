@@ -357,6 +357,10 @@ HardwarePickRun::HardwarePickRun(diagrams::PickSimulationConfig pick, const std:
   setup_ = diagrams::MakePickDiagramSetup(pick_, model, cell, parts::PartCatalogue::LoadDefault(), joint_limits, q_now,
                                           drivers_.options.control_period);
   setup_.X_RP = pen_->X_RP();
+  // Cycles run here one after another, each from its touch request to its release: none asks for
+  // the next touch early, so none may end its time at the lift (the simulation's touch_ahead).
+  setup_.sequencer.touch_ahead = false;
+  setup_.sequencer.begin_with_previous_transfer = false;
   if (drivers_.camera)
     if (const auto k = drivers_.camera->intrinsics()) setup_.intrinsics = *k;
   setup_.q_initial = q_now;

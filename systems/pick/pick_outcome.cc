@@ -35,6 +35,7 @@ std::vector<PickCause> AllPickCauses() {
 const char* PickPhaseName(PickPhase phase) {
   switch (phase) {
     case PickPhase::kStart: return "start";
+    case PickPhase::kFinishPrevious: return "finish_previous";
     case PickPhase::kWaitTouch: return "wait_touch";
     case PickPhase::kMoveToView: return "move_to_view";
     case PickPhase::kSettle: return "settle";

@@ -45,6 +45,9 @@ std::vector<PickCause> AllPickCauses();
 /// Phases of the pick cycle (thesis 4.3.1 "action manager").
 enum class PickPhase {
   kStart,
+  /// (PickSequencerConfig::begin_with_previous_transfer) the touch is requested while the arm
+  /// carries the previous cycle's part to the place pose and releases it
+  kFinishPrevious,
   kWaitTouch,     ///< touch requested; the arm moves to the ready pose meanwhile
   kMoveToView,    ///< camera to the pre-grasp view above the touched point
   kSettle,        ///< let the arm come to rest before the capture
@@ -79,7 +82,13 @@ struct PickOutcome {
   std::int32_t attached_part_id{0};             ///< sim: what the gripper reported holding
   std::shared_ptr<const GraspPlans> plans;      ///< the capture's plans (frame included)
   std::vector<std::pair<std::string, double>> phases;  ///< time per phase, in order
-  double cycle_time() const { return end_time - start_time; }
+  /// With PickSequencerConfig::touch_ahead: when the held part cleared the bin and the next
+  /// touch could be asked for (unset when no part got that far).
+  std::optional<double> next_touch_time;
+  /// The cycle's share of the cell's time: from its touch request to the next one — the end of
+  /// the cycle, or with touch_ahead the moment its part cleared the bin (its transfer and
+  /// release then overlap the next cycle's touch).
+  double cycle_time() const { return (next_touch_time ? *next_touch_time : end_time) - start_time; }
 };
 
 }  // namespace tracepick::pick

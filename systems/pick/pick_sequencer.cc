@@ -26,6 +26,7 @@ struct PickSequencer::State {
   int attempt{-1};             // index of the plan being tried
   bool lifted_clear{false};    // the running lift needs no joint move up over the rim after it
   bool rise_before_view{false};  // a lift dropped its part before that joint move: it comes first
+  double previous_released_at{NAN};  // finish_previous: when the previous part was let go
   // Since when the gripper has reported the part without a break (grip), and has not reported a
   // lifted part (lift, transfer); NaN when not.
   double held_since{NAN};
@@ -102,6 +103,10 @@ void PickSequencerConfig::Validate() const {
   if (max_attempts < 1) throw std::invalid_argument("PickSequencerConfig: max_attempts must be >= 1");
   if (max_touches < 1) throw std::invalid_argument("PickSequencerConfig: max_touches must be >= 1");
   if (max_captures < 1) throw std::invalid_argument("PickSequencerConfig: max_captures must be >= 1");
+  if (begin_with_previous_transfer && !touch_ahead) {
+    throw std::invalid_argument("PickSequencerConfig: begin_with_previous_transfer needs touch_ahead (only a "
+                                "touch-ahead cycle leaves the next one a part to carry away)");
+  }
   if (jaw_force_n < 1 || jaw_force_n > 10) {
     throw std::invalid_argument("PickSequencerConfig: jaw_force_n must be in 1-10 N, got " + std::to_string(jaw_force_n));
   }
@@ -289,10 +294,40 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       out.start_time = t;
       s->touch_request = 1;
       out.touches = 1;
+      if (config_.begin_with_previous_transfer) {
+        // The previous cycle's part, lifted clear of the bin, goes to the place pose first.
+        const FrameIk place = motion_->Solve("tcp_s", LookingDown(config_.place_point_R), q, true);
+        const JointPath path = place.ok ? motion_->PlanJoint(q, place.q, s->request.sequence + 1) : JointPath{};
+        if (!path.ok) {
+          finish(false, PickCause::kPlaceUnreachable,
+                 "the previous part's place pose: " + (place.ok ? path.reason : place.reason));
+          return;
+        }
+        request_motion(path.waypoints, false, config_.transfer_speed);
+        enter(PickPhase::kFinishPrevious, 30.0);
+        return;
+      }
       enter(PickPhase::kWaitTouch, config_.touch_timeout);
       // Meanwhile: to the ready pose above the bin, when not there already.
       if ((q - config_.ready_q).cwiseAbs().maxCoeff() > 1e-3) {
         const JointPath path = motion_->PlanJoint(q, config_.ready_q, 1);
+        if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
+      }
+      return;
+    }
+    case PickPhase::kFinishPrevious: {
+      if (std::isnan(s->previous_released_at)) {
+        if (!motion_done()) return;
+        s->gripper.activate_module = false;  // release, as at the end of a cycle
+        s->gripper.distance_mm = 40;
+        s->previous_released_at = t;
+        return;
+      }
+      if (t < s->previous_released_at + config_.release_time - 1e-9) return;
+      // The touch was requested at the start: its timeout counts from there.
+      enter(PickPhase::kWaitTouch, std::max(config_.touch_timeout - (t - out.start_time), 0.0));
+      if ((q - config_.ready_q).cwiseAbs().maxCoeff() > 1e-3) {
+        const JointPath path = motion_->PlanJoint(q, config_.ready_q, s->request.sequence + 1);
         if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
       }
       return;
@@ -497,6 +532,8 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         }
         request_motion(path.waypoints, false, config_.transfer_speed * PayloadSpeedFactor(plan()));
         enter(PickPhase::kTransfer, 30.0);
+        // Clear of the bin: the operator may touch the next part now.
+        if (config_.touch_ahead && !out.next_touch_time) out.next_touch_time = t;
       } else {
         s->gripper.activate_module = false;
         s->gripper.distance_mm = 40;

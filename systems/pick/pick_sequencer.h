@@ -36,6 +36,17 @@ struct PickSequencerConfig {
   /// the rim first when the lift had not cleared the bin), return to the view pose, capture and
   /// plan again (while attempts and captures remain) instead of ending the cycle.
   bool recapture_after_drop{true};
+  /// The operator touches the next part while the robot carries this one away: the cell asks
+  /// for the next touch as soon as the held part has cleared the bin (the lift has risen over
+  /// the rim), and the cycle's time ends there (PickOutcome::next_touch_time). The operator's
+  /// hand enters the bin only after the gripper has left it.
+  bool touch_ahead{false};
+  /// A cycle as it runs after a touch-ahead cycle: it begins with the arm over the bin holding
+  /// the previous part, carries it to the place pose and releases it (phase finish_previous)
+  /// while its touch is already requested, then waits at the ready pose. For one-cycle
+  /// simulations in steady state (each trial starts where the previous one asked for its
+  /// touch); the gripper holds nothing. Needs touch_ahead.
+  bool begin_with_previous_transfer{false};
   double capture_retry_delay{0.1};  ///< s between captures
   double touch_timeout{15.0};       ///< s from a touch request to its touch
   double motion_timeout_margin{2.0};  ///< s beyond a motion's planned duration
@@ -74,7 +85,8 @@ struct PickSequencerConfig {
 ///   grasp_plans (GraspPlans)                 ──▶ │               │
 ///   motion_status (JointMotionStatus)        ──▶ └───────────────┘
 ///
-/// request a touch (moving to the ready pose meanwhile) -> camera to view_height above the touched
+/// [begin_with_previous_transfer: the previous part to the place pose and released, the touch
+/// already requested] -> request a touch (moving to the ready pose meanwhile) -> camera to view_height above the touched
 /// point -> settle -> capture: evaluate grasp_plans once (proposer + planner on this frame) -> per
 /// plan: pre-grasp (collision-free joint path), straight approach, grip (vacuum seal / jaw closes on
 /// the part), lift straight up, transfer to the place pose, release. Failures: tracking lost ->
@@ -87,7 +99,8 @@ struct PickSequencerConfig {
 /// The outputs depend on the state only (no feedthrough): an unrestricted update every `period`
 /// reads the inputs. touch_pose is the tracker pose latched at the touch (wire it to the ROI
 /// projector). Motion planning (IK for tcp_c/tcp_s/tcp, straight lines, joint paths) comes from
-/// the shared PickMotionPlanner.
+/// the shared PickMotionPlanner. With touch_ahead the cycle's time ends when the held part
+/// clears the bin, where the next touch can be asked for (PickOutcome::cycle_time).
 class PickSequencer final : public systems::LeafSystem {
  public:
   struct State;

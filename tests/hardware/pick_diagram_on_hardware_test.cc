@@ -194,6 +194,12 @@ TEST_F(PickOnHardwareTest, ConnectsStreamsAndPicksTwoCyclesFromReplayedTouches) 
     // The streamed targets took the pad to the touched point (FK of the arm at the grip).
     ASSERT_TRUE(r.true_point_R.has_value());
     EXPECT_LT((*r.true_point_R - *r.pen_point_R).norm(), 0.01);
+    // Cycles run one after another here (no touch-ahead): a cycle's time runs to its release.
+    double phases = 0.0;
+    for (const auto& [name, seconds] : r.phases) phases += seconds;
+    EXPECT_EQ(r.phases.front().first, "wait_touch");
+    EXPECT_EQ(r.phases.back().first, "release");
+    EXPECT_NEAR(r.cycle_time_s, phases, 1e-6);
   }
   EXPECT_EQ(result.records[1].trial, 1);
   // Cycle 2 waited for the second press (12 s), not the first one again.

@@ -363,6 +363,62 @@ TEST(PickSequencerTest, ADropBeforeTheLiftClearsTheBinRisesOverTheRimBeforeTheVi
   EXPECT_EQ(rig.outcome().phase, PickPhase::kSettle);
 }
 
+// Touch-ahead in steady state: the cycle starts with the touch requested while the arm carries
+// the previous part to the place pose and lets it go; it waits for the touch only after that, and
+// its time ends when its own part has cleared the bin (the next touch could be asked for then),
+// although it goes on to place the part.
+TEST(PickSequencerTest, WithTouchAheadTheCycleEndsWhenItsPartClearsTheBin) {
+  PickSequencerConfig config = Config();
+  config.touch_ahead = true;
+  config.begin_with_previous_transfer = true;
+  config.touch_timeout = 5.0;  // counted from the request at t = 0
+  Rig rig(config);
+  rig.StepAt(0.0);
+  EXPECT_EQ(rig.h.Eval<std::int64_t>("touch_request"), 1);  // asked for at once
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kFinishPrevious) << rig.outcome().message;
+  const JointMotionRequest carry = rig.h.Eval<JointMotionRequest>("motion_request");
+  ASSERT_FALSE(carry.waypoints.empty());
+  const Eigen::Vector3d place = DefaultCellPlanner()->CalcFramePose("tcp_s", carry.waypoints.back()).translation();
+  EXPECT_LT((place - config.place_point_R).norm(), 1e-6) << place.transpose();
+  FinishMotion(&rig);
+  rig.StepAt(0.9);  // at the place pose: let go
+  const auto& release = rig.h.Eval<plants::GripperCommand>(plants::port_names::kGripperCommand);
+  EXPECT_FALSE(release.activate_module);
+  EXPECT_EQ(release.distance_mm, 40);
+  rig.StepAt(0.9 + config.release_time - 0.01);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kFinishPrevious);
+  double t = 0.9 + config.release_time;
+  rig.StepAt(t);
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kWaitTouch);
+  DriveToTheApproach(&rig, &t);
+  FinishMotion(&rig);
+  rig.StepAt(t += 0.002);
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kGrip);
+  plants::GripperState sealed;
+  sealed.sealed = true;
+  rig.h.Fix(plants::port_names::kGripperState, sealed);
+  rig.StepAt(t += 0.002);
+  for (int i = 0; i < 3 && rig.outcome().phase == PickPhase::kLift; ++i) {
+    EXPECT_FALSE(rig.outcome().next_touch_time) << "asked for the next touch with the part still in the bin";
+    FinishMotion(&rig);
+    rig.StepAt(t += 0.002);
+  }
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kTransfer) << rig.outcome().message;
+  const double cleared = t;
+  ASSERT_TRUE(rig.outcome().next_touch_time);
+  EXPECT_DOUBLE_EQ(*rig.outcome().next_touch_time, cleared);
+  FinishMotion(&rig);
+  rig.StepAt(t += 0.5);
+  rig.StepAt(t += config.release_time);
+  ASSERT_TRUE(rig.outcome().done);
+  EXPECT_TRUE(rig.outcome().success) << rig.outcome().message;
+  EXPECT_GT(rig.outcome().end_time, cleared);
+  EXPECT_DOUBLE_EQ(rig.outcome().cycle_time(), cleared);  // from the touch request at t = 0
+  ASSERT_FALSE(rig.outcome().phases.empty());
+  EXPECT_EQ(rig.outcome().phases.front().first, "finish_previous");
+  EXPECT_NEAR(rig.outcome().phases.front().second, 0.9 + config.release_time, 1e-9);
+}
+
 TEST(PickSequencerTest, EveryCauseHasAName) {
   for (const PickCause cause : AllPickCauses()) EXPECT_STRNE(PickCauseName(cause), "unknown");
   EXPECT_EQ(AllPickCauses().size(), 18u);
@@ -384,6 +440,10 @@ TEST(PickSequencerTest, RejectsBadConfig) {
   config = Config();
   config.max_attempts = 0;
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "max_attempts");
+  config = Config();
+  config.begin_with_previous_transfer = true;  // without touch_ahead no cycle leaves a part to carry
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument,
+                                  "begin_with_previous_transfer needs touch_ahead");
 }
 
 }  // namespace

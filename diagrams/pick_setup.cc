@@ -65,6 +65,8 @@ PickDiagramSetup MakePickDiagramSetup(const PickSimulationConfig& config, const 
     setup.planner.min_pad_holding_force = heaviest * cell.gravity.norm() * PickSimulationConfig::kPadForceSafety;
   }
   setup.sequencer.min_lift_z = std::max(setup.sequencer.min_lift_z, rim.z() + largest + 0.02);
+  // A held part lay at or above the floor: risen by the bin's depth (+ 2 cm) it is out of the bin.
+  if (setup.sequencer.touch_ahead_rise == 0.0) setup.sequencer.touch_ahead_rise = cell.bin.inner_size.z() + 0.02;
   return setup;
 }
 

@@ -100,6 +100,7 @@ void PickSequencerConfig::Validate() const {
   RequirePositive("jaw_min_width", jaw_min_width);
   RequireNonNegative("jaw_settle_time", jaw_settle_time);
   RequireNonNegative("jaw_loss_time", jaw_loss_time);
+  RequireNonNegative("touch_ahead_rise", touch_ahead_rise);
   if (max_attempts < 1) throw std::invalid_argument("PickSequencerConfig: max_attempts must be >= 1");
   if (max_touches < 1) throw std::invalid_argument("PickSequencerConfig: max_touches must be >= 1");
   if (max_captures < 1) throw std::invalid_argument("PickSequencerConfig: max_captures must be >= 1");
@@ -492,7 +493,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     case PickPhase::kTransfer: {
       const bool lifting = out.phase == PickPhase::kLift;
       if (lost_for(plan().tool == GraspTool::kSuction ? 0.0 : config_.jaw_loss_time)) {
-        if (lifting && config_.recapture_after_drop && out.attempts < config_.max_attempts &&
+        if (lifting && config_.recapture_after_drop && !out.next_touch_time && out.attempts < config_.max_attempts &&
             out.captures < config_.max_captures) {
           // Let go, finish the lift (the move to the view pose waits for it) and look again.
           s->attempt_failure = PickCause::kDroppedInLift;
@@ -507,6 +508,12 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         finish(false, lifting ? PickCause::kDroppedInLift : PickCause::kDroppedInTransfer,
                std::string("the gripper lost the part while ") + (lifting ? "lifting" : "moving to the place pose"));
         return;
+      }
+      if (lifting && config_.touch_ahead && config_.touch_ahead_rise > 0.0 && !out.next_touch_time &&
+          out.grip_point_R &&
+          motion_->CalcFramePose(plan().tcp_frame(), q).translation().z() - out.grip_point_R->z() >=
+              config_.touch_ahead_rise) {
+        out.next_touch_time = t;  // the part is out of the bin: the operator may touch the next one
       }
       if (!motion_done()) return;
       if (lifting && !s->lifted_clear) {

@@ -41,6 +41,11 @@ struct PickSequencerConfig {
   /// the rim), and the cycle's time ends there (PickOutcome::next_touch_time). The operator's
   /// hand enters the bin only after the gripper has left it.
   bool touch_ahead{false};
+  /// With touch_ahead: how far (m) the TCP must have risen above where it gripped before the next
+  /// touch is asked for. The held part's lowest point lay at or above the bin floor, so after
+  /// the bin's depth (+ a margin) it is out of the bin; the builder sets that. 0: once the lift
+  /// ends. A part lost after the request is not looked for again (the operator is in the bin).
+  double touch_ahead_rise{0.0};
   /// A cycle as it runs after a touch-ahead cycle: it begins with the arm over the bin holding
   /// the previous part, carries it to the place pose and releases it (phase finish_previous)
   /// while its touch is already requested, then waits at the ready pose. For one-cycle

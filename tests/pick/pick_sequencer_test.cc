@@ -419,6 +419,46 @@ TEST(PickSequencerTest, WithTouchAheadTheCycleEndsWhenItsPartClearsTheBin) {
   EXPECT_NEAR(rig.outcome().phases.front().second, 0.9 + config.release_time, 1e-9);
 }
 
+// The next touch may be asked for as soon as the held part is out of the bin: its lowest point
+// lay at or above the bin floor, so once the TCP has risen touch_ahead_rise above the grip. A
+// part lost after that is not looked for again: the operator is already reaching into the bin.
+TEST(PickSequencerTest, WithTouchAheadTheNextTouchIsAskedForOnceThePartIsOutOfTheBin) {
+  PickSequencerConfig config = Config();
+  config.touch_ahead = true;
+  config.touch_ahead_rise = 0.1;
+  ASSERT_TRUE(config.recapture_after_drop);
+  Rig rig(config);
+  double t = 0.0;
+  DriveToTheApproach(&rig, &t);
+  FinishMotion(&rig);
+  rig.StepAt(t += 0.002);
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kGrip);
+  plants::GripperState sealed;
+  sealed.sealed = true;
+  rig.h.Fix(plants::port_names::kGripperState, sealed);
+  rig.StepAt(t += 0.002);
+  ASSERT_EQ(rig.outcome().phase, PickPhase::kLift);
+  const JointMotionRequest lift = rig.h.Eval<JointMotionRequest>("motion_request");
+  StillMoving(&rig, t);
+  rig.StepAt(t += 0.002);  // at the grip still
+  EXPECT_FALSE(rig.outcome().next_touch_time);
+  // Halfway up the straight lift (0.04 + lift_height = 0.19 m): 0.095 m, not yet out.
+  rig.h.Fix(plants::port_names::kJointPosition, lift.waypoints[lift.waypoints.size() / 2]);
+  rig.StepAt(t += 0.002);
+  EXPECT_FALSE(rig.outcome().next_touch_time);
+  rig.h.Fix(plants::port_names::kJointPosition, lift.waypoints.back());
+  const double out_of_the_bin = t += 0.002;
+  rig.StepAt(out_of_the_bin);
+  ASSERT_TRUE(rig.outcome().next_touch_time);
+  EXPECT_DOUBLE_EQ(*rig.outcome().next_touch_time, out_of_the_bin);
+  EXPECT_EQ(rig.outcome().phase, PickPhase::kLift);
+  rig.h.Fix(plants::port_names::kGripperState, plants::GripperState{});  // the part falls
+  rig.StepAt(t += 0.002);
+  ASSERT_TRUE(rig.outcome().done);
+  EXPECT_EQ(rig.outcome().cause, PickCause::kDroppedInLift);
+  EXPECT_DOUBLE_EQ(rig.outcome().cycle_time(), out_of_the_bin);
+}
+
 TEST(PickSequencerTest, EveryCauseHasAName) {
   for (const PickCause cause : AllPickCauses()) EXPECT_STRNE(PickCauseName(cause), "unknown");
   EXPECT_EQ(AllPickCauses().size(), 18u);
@@ -440,6 +480,9 @@ TEST(PickSequencerTest, RejectsBadConfig) {
   config = Config();
   config.max_attempts = 0;
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "max_attempts");
+  config = Config();
+  config.touch_ahead_rise = -0.1;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "touch_ahead_rise");
   config = Config();
   config.begin_with_previous_transfer = true;  // without touch_ahead no cycle leaves a part to carry
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument,

@@ -10,6 +10,10 @@
 namespace tracepick::pick {
 namespace {
 
+// Half the width of a finger along the tcp's x axis (the URDF's finger boxes are 20 mm wide):
+// how far a tilted fingertip's lower corner reaches beyond its centre.
+constexpr double kFingerHalfWidth = 0.01;
+
 std::string Mm(double metres) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.1f mm", metres * 1000.0);
@@ -117,6 +121,9 @@ void GraspPlannerConfig::Validate() const {
     throw std::invalid_argument("GraspPlannerConfig: jaw_min_grip_depth exceeds jaw_max_grip_depth");
   }
   RequireNonNegative("jaw_floor_clearance", jaw_floor_clearance);
+  if (!(jaw_max_tilt >= 0.0 && jaw_max_tilt < 0.6)) {
+    throw std::invalid_argument("GraspPlannerConfig: jaw_max_tilt must be in [0, 0.6) rad, got " + std::to_string(jaw_max_tilt));
+  }
   if (max_candidates < 1) throw std::invalid_argument("GraspPlannerConfig: max_candidates must be >= 1");
   if (max_plans < 1) throw std::invalid_argument("GraspPlannerConfig: max_plans must be >= 1");
   GraspPoseSolver check(pose);  // validates the pose solver settings
@@ -562,20 +569,57 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
     return plan;
   };
   const double least = config_.jaw_min_grip_depth;
+  if (depth < least && depth_turned < least) {
+    *why = "no room for the fingers beside the part, or for the pad beside them (" +
+           Mm(std::max({depth, depth_turned, 0.0})) + " deep, either way round)";
+    return std::nullopt;
+  }
   if (depth >= least) {
     // The IK takes the half turn nearest the arm; its pad must have the room too.
-    std::optional<GraspPlan> plan = make(X_tcp0, depth, Yaw::kHalfTurn);
-    if (!plan) return std::nullopt;
-    const bool turned = plan->X_RT.linear().col(0).dot(X_tcp0.linear().col(0)) < 0.0;
-    if (!turned || depth_turned >= depth - 1e-9) return plan;
-    if (depth_turned >= least) {
-      if (auto shallower = make(X_turned, depth_turned, Yaw::kExact)) return shallower;
+    if (std::optional<GraspPlan> plan = make(X_tcp0, depth, Yaw::kHalfTurn)) {
+      const bool turned = plan->X_RT.linear().col(0).dot(X_tcp0.linear().col(0)) < 0.0;
+      if (!turned || depth_turned >= depth - 1e-9) return plan;
+      if (depth_turned >= least) {
+        if (auto shallower = make(X_turned, depth_turned, Yaw::kExact)) return shallower;
+      }
+      if (auto exact = make(X_tcp0, depth, Yaw::kExact)) return exact;
     }
-    return make(X_tcp0, depth, Yaw::kExact);
+  } else if (auto turned = make(X_turned, depth_turned, Yaw::kExact)) {
+    return turned;
   }
-  if (depth_turned >= least) return make(X_turned, depth_turned, Yaw::kExact);
-  *why = "no room for the fingers beside the part, or for the pad beside them (" +
-         Mm(std::max({depth, depth_turned, 0.0})) + " deep, either way round)";
+  if (!(config_.jaw_max_tilt > 0.0)) return std::nullopt;
+  // Upright, the gripper body meets a wall or a neighbour: lean it away, about the closing axis
+  // (tcp y) through the grip, each half-turn either way. The fingertips' lower corners go
+  // half a finger's width x sin(tilt) deeper; the pad beside them is checked where it ends up.
+  const std::string upright_why = *why;
+  const double s = std::sin(config_.jaw_max_tilt);
+  for (const double tilt : {config_.jaw_max_tilt, -config_.jaw_max_tilt}) {
+    for (const auto& [X_tcp, room] : {std::pair{X_tcp0, depth}, std::pair{X_turned, depth_turned}}) {
+      const double grip_depth = room - kFingerHalfWidth * s;
+      if (grip_depth < least) continue;
+      const Eigen::Isometry3d X_grip = MovedAlongZ(X_tcp, grip_depth) * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY());
+      const Eigen::Vector3d pad_tip = (X_grip * X_TS_).translation();
+      const std::optional<Eigen::Vector3d> below = SeenOnRay(pad_tip, frame);
+      if (below && (pad_tip - *below).dot(n) < config_.jaw_floor_clearance) continue;
+      GraspPlan plan;
+      plan.tool = GraspTool::kJaw;
+      plan.candidate = index;
+      plan.u = c.u;
+      plan.v = c.v;
+      plan.theta = theta;
+      plan.quality = c.quality;
+      plan.p_RS = solved.p_RT;
+      plan.normal_R = n;
+      plan.jaw_opening_m = std::max(opening, 0.005);
+      plan.grip_depth_m = grip_depth;
+      plan.X_RT = X_grip;
+      plan.X_RT_pre = MovedAlongZ(X_grip, -(grip_depth + config_.pre_grasp_distance));
+      std::string ignored;
+      if (FinishPlan(q, Yaw::kExact, frame, &plan, &ignored)) return plan;
+    }
+  }
+  *why = upright_why + " (and tilted " + std::to_string(static_cast<int>(std::lround(config_.jaw_max_tilt * 180.0 / M_PI))) +
+         " deg either way)";
   return std::nullopt;
 }
 

@@ -144,6 +144,12 @@ struct GraspPlannerConfig {
   double jaw_max_grip_depth{0.02};
   double jaw_min_grip_depth{0.004};
   double jaw_floor_clearance{0.003};
+  /// Jaw: when no upright jaw pose is collision-free (a part by a bin wall, where the 120 mm
+  /// gripper body reaches the wall), the tool is tilted this far (rad) about the closing axis
+  /// through the grip, both ways. The fingers' planes keep their normal, so they meet the part
+  /// where the upright jaw would; the fingertips' lower corners go the tilt's share deeper, which
+  /// the grip depth leaves room for. 0 = upright only.
+  double jaw_max_tilt{0.35};
   /// Operator guidance: with the roi_center input connected, a candidate whose surface point lies
   /// farther than this (m) from the surface point under the ROI pixel is refused — the operator
   /// chose this part, and a point this far off is likely on a neighbour.

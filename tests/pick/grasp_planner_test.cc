@@ -264,6 +264,70 @@ TEST(GraspPlannerTest, TheJawTurnsHalfATurnToPutThePadBesideTheNearEnd) {
   }
 }
 
+// A capture 0.45 m above a 20 x 20 x 30 mm post standing on the floor of the cell's bin at
+// (0.75, y), the bin's +y wall (inner face y = 0.2, top z = 0.21) beside it: exact depth of the
+// post, the wall and the floor (axis-aligned boxes, the nearest hit along each pixel's ray).
+plants::CameraFrame PostByTheWallFrame(double y, double length = 0.02) {
+  struct Box {
+    Eigen::Vector3d lo, hi;
+  };
+  const std::vector<Box> boxes = {{{0.74, y - 0.5 * length, 0.01}, {0.76, y + 0.5 * length, 0.04}},  // the post
+                                  {{0.44, 0.2, 0.0}, {1.06, 0.21, 0.21}},             // the wall
+                                  {{0.44, -0.21, 0.0}, {1.06, 0.21, 0.01}}};          // the floor
+  plants::CameraFrame frame;
+  frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
+  frame.X_RC = LookingDown(Eigen::Vector3d(0.75, y, 0.04 + 0.45));
+  frame.depth = perception::DepthImage(frame.intrinsics.width(), frame.intrinsics.height());
+  for (int v = 0; v < frame.depth.height(); ++v) {
+    for (int u = 0; u < frame.depth.width(); ++u) {
+      const Eigen::Vector3d ray = frame.X_RC.linear() * frame.intrinsics.RayAtUnitDepth(u, v);  // z_C = 1
+      const Eigen::Vector3d o = frame.X_RC.translation();
+      double nearest = INFINITY;
+      for (const Box& b : boxes) {  // slab test
+        double enter = 0.0, leave = INFINITY;
+        for (int i = 0; i < 3; ++i) {
+          if (std::abs(ray[i]) < 1e-12) {
+            if (o[i] < b.lo[i] || o[i] > b.hi[i]) enter = INFINITY;
+            continue;
+          }
+          const double t0 = (b.lo[i] - o[i]) / ray[i], t1 = (b.hi[i] - o[i]) / ray[i];
+          enter = std::max(enter, std::min(t0, t1));
+          leave = std::min(leave, std::max(t0, t1));
+        }
+        if (enter <= leave) nearest = std::min(nearest, enter);
+      }
+      frame.depth.set(u, v, std::isfinite(nearest) ? static_cast<float>(nearest) : 0.0f);
+    }
+  }
+  return frame;
+}
+
+// A 20 x 44 mm post 60 mm (centre) from the bin's wall, its long side towards it: the jaw can
+// close only across the 20 mm, so the gripper body's 120 mm side faces the wall and, upright,
+// reaches into it. Tilted 20 deg about the closing axis, through the grip, the body leans away
+// and the fingers still close on the post's two sides at the same point.
+TEST(GraspPlannerTest, TheJawLeansAwayFromAWallItCannotGripBesideUpright) {
+  const double y = 0.2 - 0.06;
+  const auto frame = std::make_shared<const plants::CameraFrame>(PostByTheWallFrame(y, 0.044));
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kJawOnly;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.75, y, 0.04});
+  const Eigen::Vector2d along = PixelOf(*frame, {0.76, y, 0.04}) - uv;
+  perception::GraspCandidates candidates;
+  candidates.grasp.push_back({true, uv.x(), uv.y(), std::atan2(along.y(), along.x()), 0.02 * frame->intrinsics.fx() / 0.45, 0.8});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  const Eigen::Vector3d approach = plan.X_RT.linear().col(2);  // tcp z: from the body towards the part
+  EXPECT_NEAR(std::acos(-approach.z()), config.jaw_max_tilt, 1e-6);
+  EXPECT_GT(approach.y(), 0.3) << "the body does not lean away from the wall: " << approach.transpose();
+  EXPECT_GT(std::abs(plan.X_RT.linear().col(1).x()), 1.0 - 1e-9) << "the fingers no longer close along R's x";
+  EXPECT_LT((plan.X_RT.translation().head<2>() - Eigen::Vector2d(0.75, y)).norm(), 0.001);
+  config.jaw_max_tilt = 0.0;
+  const GraspPlans upright = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  EXPECT_FALSE(upright.ok()) << "the upright jaw was planned";
+}
+
 // A candidate 10 mm from the edge of a 60 x 60 mm top: the 30 mm pad does not fit there, but a
 // few millimetres inwards; the planner moves it there rather than taking the 10 mm pad.
 TEST(GraspPlannerTest, MovesTheLargePadInwardsWhereItFits) {
@@ -530,6 +594,9 @@ TEST(GraspPlannerTest, RejectsBadConfig) {
   config.max_roi_surface_distance = -0.01;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
                                   "max_roi_surface_distance");
+  config = GraspPlannerConfig{};
+  config.jaw_max_tilt = 0.7;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "jaw_max_tilt");
   config = GraspPlannerConfig{};
   config.pad_search_directions = 0;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,

@@ -551,7 +551,9 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
     return below ? std::min(finger_depth, (pad_tip - *below).dot(n) - config_.jaw_floor_clearance) : finger_depth;
   };
   const double depth = depth_with_pad(X_tcp0), depth_turned = depth_with_pad(X_turned);
-  const auto make = [&](const Eigen::Isometry3d& X_tcp, double grip_depth, Yaw yaw) -> std::optional<GraspPlan> {
+  // The plan gripping at X_grip, grip_depth below the surface point, from X_pre.
+  const auto make_at = [&](const Eigen::Isometry3d& X_grip, const Eigen::Isometry3d& X_pre, double grip_depth, Yaw yaw,
+                           std::string* failed) -> std::optional<GraspPlan> {
     GraspPlan plan;
     plan.tool = GraspTool::kJaw;
     plan.candidate = index;
@@ -563,10 +565,14 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
     plan.normal_R = n;
     plan.jaw_opening_m = std::max(opening, 0.005);
     plan.grip_depth_m = grip_depth;
-    plan.X_RT = MovedAlongZ(X_tcp, grip_depth);
-    plan.X_RT_pre = MovedAlongZ(X_tcp, -config_.pre_grasp_distance);
-    if (!FinishPlan(q, yaw, frame, &plan, why)) return std::nullopt;
+    plan.X_RT = X_grip;
+    plan.X_RT_pre = X_pre;
+    if (!FinishPlan(q, yaw, frame, &plan, failed)) return std::nullopt;
     return plan;
+  };
+  // Upright at the surface pose X_tcp.
+  const auto make = [&](const Eigen::Isometry3d& X_tcp, double grip_depth, Yaw yaw) {
+    return make_at(MovedAlongZ(X_tcp, grip_depth), MovedAlongZ(X_tcp, -config_.pre_grasp_distance), grip_depth, yaw, why);
   };
   const double least = config_.jaw_min_grip_depth;
   if (depth < least && depth_turned < least) {
@@ -601,21 +607,11 @@ std::optional<GraspPlan> GraspPlanner::PlanJawOpening(const perception::GraspCan
       const Eigen::Vector3d pad_tip = (X_grip * X_TS_).translation();
       const std::optional<Eigen::Vector3d> below = SeenOnRay(pad_tip, frame);
       if (below && (pad_tip - *below).dot(n) < config_.jaw_floor_clearance) continue;
-      GraspPlan plan;
-      plan.tool = GraspTool::kJaw;
-      plan.candidate = index;
-      plan.u = c.u;
-      plan.v = c.v;
-      plan.theta = theta;
-      plan.quality = c.quality;
-      plan.p_RS = solved.p_RT;
-      plan.normal_R = n;
-      plan.jaw_opening_m = std::max(opening, 0.005);
-      plan.grip_depth_m = grip_depth;
-      plan.X_RT = X_grip;
-      plan.X_RT_pre = MovedAlongZ(X_grip, -(grip_depth + config_.pre_grasp_distance));
       std::string ignored;
-      if (FinishPlan(q, Yaw::kExact, frame, &plan, &ignored)) return plan;
+      if (auto plan = make_at(X_grip, MovedAlongZ(X_grip, -(grip_depth + config_.pre_grasp_distance)), grip_depth,
+                              Yaw::kExact, &ignored)) {
+        return plan;
+      }
     }
   }
   *why = upright_why + " (and tilted " + std::to_string(static_cast<int>(std::lround(config_.jaw_max_tilt * 180.0 / M_PI))) +

@@ -165,6 +165,18 @@ void DriveToTheApproach(Rig* rig, double* t, GraspTool tool = GraspTool::kSuctio
   ASSERT_EQ(rig->outcome().phase, PickPhase::kApproach) << rig->outcome().message;
 }
 
+// From the approach (DriveToTheApproach): the approach ends, the pad seals, the lift starts.
+void SealAndLift(Rig* rig, double* t) {
+  FinishMotion(rig);
+  rig->StepAt(*t += 0.002);
+  ASSERT_EQ(rig->outcome().phase, PickPhase::kGrip);
+  plants::GripperState sealed;
+  sealed.sealed = true;
+  rig->h.Fix(plants::port_names::kGripperState, sealed);
+  rig->StepAt(*t += 0.002);
+  ASSERT_EQ(rig->outcome().phase, PickPhase::kLift) << rig->outcome().message;
+}
+
 TEST(PickSequencerTest, APadThatSealsBeforeTheApproachEndsBrakesTheArmAndLiftsStraightUp) {
   Rig rig;
   double t = 0.0;
@@ -391,13 +403,7 @@ TEST(PickSequencerTest, WithTouchAheadTheCycleEndsWhenItsPartClearsTheBin) {
   rig.StepAt(t);
   ASSERT_EQ(rig.outcome().phase, PickPhase::kWaitTouch);
   DriveToTheApproach(&rig, &t);
-  FinishMotion(&rig);
-  rig.StepAt(t += 0.002);
-  ASSERT_EQ(rig.outcome().phase, PickPhase::kGrip);
-  plants::GripperState sealed;
-  sealed.sealed = true;
-  rig.h.Fix(plants::port_names::kGripperState, sealed);
-  rig.StepAt(t += 0.002);
+  ASSERT_NO_FATAL_FAILURE(SealAndLift(&rig, &t));
   for (int i = 0; i < 3 && rig.outcome().phase == PickPhase::kLift; ++i) {
     EXPECT_FALSE(rig.outcome().next_touch_time) << "asked for the next touch with the part still in the bin";
     FinishMotion(&rig);
@@ -430,14 +436,7 @@ TEST(PickSequencerTest, WithTouchAheadTheNextTouchIsAskedForOnceThePartIsOutOfTh
   Rig rig(config);
   double t = 0.0;
   DriveToTheApproach(&rig, &t);
-  FinishMotion(&rig);
-  rig.StepAt(t += 0.002);
-  ASSERT_EQ(rig.outcome().phase, PickPhase::kGrip);
-  plants::GripperState sealed;
-  sealed.sealed = true;
-  rig.h.Fix(plants::port_names::kGripperState, sealed);
-  rig.StepAt(t += 0.002);
-  ASSERT_EQ(rig.outcome().phase, PickPhase::kLift);
+  ASSERT_NO_FATAL_FAILURE(SealAndLift(&rig, &t));
   const JointMotionRequest lift = rig.h.Eval<JointMotionRequest>("motion_request");
   StillMoving(&rig, t);
   rig.StepAt(t += 0.002);  // at the grip still

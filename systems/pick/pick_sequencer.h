@@ -37,9 +37,9 @@ struct PickSequencerConfig {
   /// plan again (while attempts and captures remain) instead of ending the cycle.
   bool recapture_after_drop{true};
   /// The operator touches the next part while the robot carries this one away: the cell asks
-  /// for the next touch as soon as the held part has cleared the bin (the lift has risen over
-  /// the rim), and the cycle's time ends there (PickOutcome::next_touch_time). The operator's
-  /// hand enters the bin only after the gripper has left it.
+  /// for the next touch as soon as the held part is out of the bin (touch_ahead_rise), and the
+  /// cycle's time ends there (PickOutcome::next_touch_time). The operator's hand enters the bin
+  /// only after the part and the gripper have left it.
   bool touch_ahead{false};
   /// With touch_ahead: how far (m) the TCP must have risen above where it gripped before the next
   /// touch is asked for. The held part's lowest point lay at or above the bin floor, so after

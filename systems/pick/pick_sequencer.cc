@@ -204,6 +204,12 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     s->motion_pending = !status.done();
     return status.done();
   };
+  // While waiting for the touch: to the ready pose above the bin, when not there already.
+  auto to_ready = [&]() {
+    if ((q - config_.ready_q).cwiseAbs().maxCoeff() <= 1e-3) return;
+    const JointPath path = motion_->PlanJoint(q, config_.ready_q, s->request.sequence + 1);
+    if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
+  };
   auto plan = [&]() -> const GraspPlan& { return out.plans->plans[static_cast<size_t>(s->attempt)]; };
   auto held = [&]() {
     return plan().tool == GraspTool::kSuction ? gripper.sealed : gripper.object_detected;
@@ -309,11 +315,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         return;
       }
       enter(PickPhase::kWaitTouch, config_.touch_timeout);
-      // Meanwhile: to the ready pose above the bin, when not there already.
-      if ((q - config_.ready_q).cwiseAbs().maxCoeff() > 1e-3) {
-        const JointPath path = motion_->PlanJoint(q, config_.ready_q, 1);
-        if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
-      }
+      to_ready();
       return;
     }
     case PickPhase::kFinishPrevious: {
@@ -327,10 +329,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (t < s->previous_released_at + config_.release_time - 1e-9) return;
       // The touch was requested at the start: its timeout counts from there.
       enter(PickPhase::kWaitTouch, std::max(config_.touch_timeout - (t - out.start_time), 0.0));
-      if ((q - config_.ready_q).cwiseAbs().maxCoeff() > 1e-3) {
-        const JointPath path = motion_->PlanJoint(q, config_.ready_q, s->request.sequence + 1);
-        if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
-      }
+      to_ready();
       return;
     }
     case PickPhase::kWaitTouch: {

@@ -142,8 +142,9 @@ PickSimulationConfig ParsePickSimulationConfig(const std::string& text, const st
   r.Get(gripper, "max_roi_surface_distance", "gripper", &c.planner.max_roi_surface_distance);
 
   const YAML::Node poses = root["poses"];
-  r.Keys(poses, "poses", {"view_height", "lift_height", "pre_grasp_distance", "place", "place_tolerance"});
+  r.Keys(poses, "poses", {"view_height", "close_view_height", "lift_height", "pre_grasp_distance", "place", "place_tolerance"});
   r.Get(poses, "view_height", "poses", &c.sequencer.view_height);
+  r.Get(poses, "close_view_height", "poses", &c.sequencer.close_view_height);
   r.Get(poses, "lift_height", "poses", &c.sequencer.lift_height);
   r.Get(poses, "pre_grasp_distance", "poses", &c.planner.pre_grasp_distance);
   r.GetVec3(poses, "place", "poses", &c.sequencer.place_point_R);

@@ -70,13 +70,18 @@ struct PickSimulationConfig {
     return c;
   }()};
   static constexpr double kPadForceSafety = 1.5;  ///< the lift's acceleration, and some peel moment
+  /// m: 1.4x the pixels of the 0.45 m view and half its depth noise; a neighbour up to 40 mm
+  /// taller than the touched surface stays beyond the D435's 0.28 m minimum range.
+  static constexpr double kCloseViewHeight = 0.32;
   /// ready_q is computed (camera above the bin). touch_ahead defaults to true here: the operator
   /// touches the next part while the robot carries the last one away, so every trial starts
   /// where such a cycle asks for its touch (PickSimulation: the arm over the bin, the previous
-  /// part still to place) and its time ends when its own part clears the bin.
+  /// part still to place) and its time ends when its own part clears the bin. A cycle whose first
+  /// look gives nothing to pick looks again from kCloseViewHeight (YAML poses.close_view_height).
   pick::PickSequencerConfig sequencer{[] {
     pick::PickSequencerConfig c;
     c.touch_ahead = true;
+    c.close_view_height = kCloseViewHeight;
     return c;
   }()};
   /// The simulated operator. Its target defaults to kRandomFree ("free": any part a person

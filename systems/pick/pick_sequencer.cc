@@ -22,6 +22,9 @@ struct PickSequencer::State {
   JointMotionRequest request;
   bool motion_pending{false};  // the last request has not finished yet
   bool view_requested{false};
+  bool close_view{false};      // the view being moved to (or captured from) is the close one
+  bool close_looked{false};    // the cycle has had its close look
+  bool frame_dropped{false};   // the last capture had no depth: the next waits capture_retry_delay
   plants::GripperCommand gripper;
   int attempt{-1};             // index of the plan being tried
   bool lifted_clear{false};    // the running lift needs no joint move up over the rim after it
@@ -88,6 +91,11 @@ void PickSequencerConfig::Validate() const {
   if (!ready_q.allFinite()) throw std::invalid_argument("PickSequencerConfig: ready_q is not finite");
   if (!place_point_R.allFinite()) throw std::invalid_argument("PickSequencerConfig: place_point_R is not finite");
   RequirePositive("view_height", view_height);
+  RequireNonNegative("close_view_height", close_view_height);
+  if (close_view_height >= view_height) {
+    throw std::invalid_argument("PickSequencerConfig: close_view_height " + std::to_string(close_view_height) +
+                                " must be below view_height " + std::to_string(view_height) + " (or 0: no close look)");
+  }
   RequirePositive("lift_height", lift_height);
   if (!std::isfinite(min_lift_z)) throw std::invalid_argument("PickSequencerConfig: min_lift_z is not finite");
   RequirePositive("settle_time", settle_time);
@@ -276,6 +284,18 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     }
     return false;
   };
+  // Once per cycle, where the capture's plans came to nothing: remember why (the cycle's outcome
+  // if the close look cannot be had) and move the camera down to close_view_height.
+  auto close_look = [&](PickCause cause, std::string message) -> bool {
+    if (!(config_.close_view_height > 0.0) || s->close_looked || out.attempts >= config_.max_attempts) return false;
+    s->attempt_failure = cause;
+    s->attempt_message = std::move(message);
+    s->close_looked = true;
+    s->close_view = true;
+    s->view_requested = false;
+    enter(PickPhase::kMoveToView, 30.0);
+    return true;
+  };
   auto attempt_failed = [&](PickCause cause, std::string message) {
     s->attempt_failure = cause;
     s->attempt_message = std::move(message);
@@ -369,15 +389,18 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         // pen_roi reflects touch_pose from the previous update on.
         const auto& roi = get_input_port(kRoi).Eval<tracepen::PenRoi>(context);
         out.pen_point_R = roi.p_R;
-        const Eigen::Isometry3d X_RC = LookingDown(roi.p_R + Eigen::Vector3d(0.0, 0.0, config_.view_height));
+        const double height = s->close_view ? config_.close_view_height : config_.view_height;
+        const Eigen::Isometry3d X_RC = LookingDown(roi.p_R + Eigen::Vector3d(0.0, 0.0, height));
         const FrameIk view = motion_->Solve("tcp_c", X_RC, q, /*free_yaw=*/true);
-        if (!view.ok) {
-          finish(false, PickCause::kViewUnreachable, "camera pose above the touched point: " + view.reason);
-          return;
-        }
-        const JointPath path = motion_->PlanJoint(q, view.q, s->request.sequence + 1);
+        const JointPath path = view.ok ? motion_->PlanJoint(q, view.q, s->request.sequence + 1) : JointPath{};
         if (!path.ok) {
-          finish(false, PickCause::kViewUnreachable, "path to the view pose: " + path.reason);
+          const std::string why = view.ok ? "path to the view pose: " + path.reason
+                                          : "camera pose above the touched point: " + view.reason;
+          if (s->close_view) {  // the first look's failure stands
+            finish(false, s->attempt_failure, s->attempt_message + "; no close look: " + why);
+          } else {
+            finish(false, PickCause::kViewUnreachable, why);
+          }
           return;
         }
         request_motion(path.waypoints, false, config_.move_speed);
@@ -391,7 +414,8 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
       if (t >= s->phase_start + config_.settle_time - 1e-9) enter(PickPhase::kCapture, 10.0);
       return;
     case PickPhase::kCapture: {
-      if (out.captures > 0 && t < s->phase_start + config_.capture_retry_delay - 1e-9) return;
+      if (s->frame_dropped && t < s->phase_start + config_.capture_retry_delay - 1e-9) return;
+      s->frame_dropped = false;
       const auto& roi = get_input_port(kRoi).Eval<tracepen::PenRoi>(context);
       out.pen_pixel = roi.uv;
       if (!roi.in_view) {
@@ -405,16 +429,28 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         case GraspPlans::Status::kNoFrame:
           if (out.captures < config_.max_captures) {
             s->phase_start = t;  // retry after the delay
+            s->frame_dropped = true;
           } else {
             finish(false, PickCause::kCameraFrameDropped,
                    "no depth in " + std::to_string(out.captures) + " captures: " + plans->message);
           }
           return;
-        case GraspPlans::Status::kNoCandidates: finish(false, PickCause::kNoCandidate, plans->message); return;
-        case GraspPlans::Status::kNoFeasible: finish(false, PickCause::kNoReachableGrasp, plans->message); return;
+        case GraspPlans::Status::kNoCandidates:
+        case GraspPlans::Status::kNoFeasible: {
+          const PickCause cause = plans->status == GraspPlans::Status::kNoCandidates ? PickCause::kNoCandidate
+                                                                                      : PickCause::kNoReachableGrasp;
+          if (s->close_view) {  // the first look's failure stands
+            finish(false, s->attempt_failure, s->attempt_message + "; at the close look: " + plans->message);
+          } else if (!close_look(cause, plans->message)) {
+            finish(false, cause, plans->message);
+          }
+          return;
+        }
         case GraspPlans::Status::kOk: break;
       }
-      if (!start_attempt(0)) finish(false, s->attempt_failure, s->attempt_message);
+      if (!start_attempt(0) && !close_look(s->attempt_failure, s->attempt_message)) {
+        finish(false, s->attempt_failure, s->attempt_message);
+      }
       return;
     }
     case PickPhase::kMoveToPreGrasp:
@@ -486,7 +522,9 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     }
     case PickPhase::kRetreat:
       if (!motion_done()) return;
-      if (!start_attempt(s->attempt + 1)) finish(false, s->attempt_failure, s->attempt_message);
+      if (!start_attempt(s->attempt + 1) && !close_look(s->attempt_failure, s->attempt_message)) {
+        finish(false, s->attempt_failure, s->attempt_message);
+      }
       return;
     case PickPhase::kLift:
     case PickPhase::kTransfer: {
@@ -499,6 +537,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
           s->attempt_message = "the gripper lost the part while lifting";
           let_go();
           s->view_requested = false;
+          s->close_view = false;  // the part fell: look from the usual height
           s->rise_before_view = !s->lifted_clear;
           s->lost_since = NAN;  // the next lift's loss timer starts afresh
           enter(PickPhase::kMoveToView, 30.0);

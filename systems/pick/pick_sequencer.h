@@ -23,6 +23,13 @@ struct PickSequencerConfig {
   /// The TCP (of the tool used) at the release, tool pointing down; the part drops from here.
   Eigen::Vector3d place_point_R{0.3, 0.6, 0.15};
   double view_height{0.45};   ///< m, camera above the touched point at the capture
+  /// A closer second look (m above the touched point; 0 = none) when the capture's candidates
+  /// gave no executable plan, or every plan failed its grip with attempts left: once per
+  /// cycle, the camera moves down to it, captures and plans again. A small part's face spans
+  /// few pixels at view_height (a standing motor's 28 mm flange ~23 px at 0.45 m), and the depth
+  /// camera loses 2-3 px at every edge; closer, pixels are smaller and the noise (~ z^2) lower.
+  /// Must lie below view_height and above the camera's minimum range over the part.
+  double close_view_height{0.0};
   double lift_height{0.15};   ///< m, straight up from the grip ...
   /// ... and at least up to this TCP height (m, in R), so a held part clears the bin walls before
   /// the transfer (the builder sets the bin rim + a part's height).
@@ -92,7 +99,8 @@ struct PickSequencerConfig {
 ///
 /// [begin_with_previous_transfer: the previous part to the place pose and released, the touch
 /// already requested] -> request a touch (moving to the ready pose meanwhile) -> camera to view_height above the touched
-/// point -> settle -> capture: evaluate grasp_plans once (proposer + planner on this frame) -> per
+/// point -> settle -> capture: evaluate grasp_plans once (proposer + planner on this frame; where
+/// none is executable, or all failed their grip, once more from close_view_height) -> per
 /// plan: pre-grasp (collision-free joint path), straight approach, grip (vacuum seal / jaw closes on
 /// the part), lift straight up, transfer to the place pose, release. Failures: tracking lost ->
 /// another touch; dropped frame -> another capture; no seal / jaw on nothing -> retreat along the

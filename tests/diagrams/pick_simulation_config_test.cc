@@ -29,6 +29,17 @@ TEST(PickSimulationConfigTest, TheWeakestPadIsAutoOrANumber) {
                                   std::invalid_argument, "gripper.min_pad_force_n");
 }
 
+TEST(PickSimulationConfigTest, TheCloseLookIsOnByDefaultAndBelowTheView) {
+  EXPECT_DOUBLE_EQ(ParsePickSimulationConfig("", "a.yaml").sequencer.close_view_height,
+                   PickSimulationConfig::kCloseViewHeight);
+  EXPECT_DOUBLE_EQ(ParsePickSimulationConfig("poses: {close_view_height: 0.3}\n", "a.yaml").sequencer.close_view_height, 0.3);
+  EXPECT_DOUBLE_EQ(ParsePickSimulationConfig("poses: {close_view_height: 0}\n", "a.yaml").sequencer.close_view_height, 0.0);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig("poses: {view_height: 0.3}\n", "a.yaml"), std::invalid_argument,
+                                  "close_view_height 0.320000 must be below view_height 0.300000");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParsePickSimulationConfig("poses: {close_view_height: near}\n", "a.yaml"),
+                                  std::invalid_argument, "poses.close_view_height");
+}
+
 TEST(PickSimulationConfigTest, TheTrackersSweetSpotIsAutoOrAPoint) {
   EXPECT_TRUE(PickSimulationConfig{}.SweetSpotIsAuto());
   EXPECT_TRUE(ParsePickSimulationConfig("operator: {sweet_spot: auto}\n", "a.yaml").SweetSpotIsAuto());

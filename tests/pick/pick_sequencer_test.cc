@@ -126,23 +126,43 @@ void StillMoving(Rig* rig, double t) {
   rig->h.Fix("motion_status", moving);
 }
 
-// Drives the rig through touch, view, settle and capture to the approach of a suction (or jaw)
-// plan whose pre-grasp pose is home and whose approach moves joint 1 by 0.05 rad in 10 samples.
-void DriveToTheApproach(Rig* rig, double* t, GraspTool tool = GraspTool::kSuction) {
+// The camera position at the end of the latest motion request.
+Eigen::Vector3d RequestedCameraPosition(Rig* rig) {
+  const JointMotionRequest& request = rig->h.Eval<JointMotionRequest>("motion_request");
+  EXPECT_FALSE(request.waypoints.empty());
+  if (request.waypoints.empty()) return Eigen::Vector3d::Constant(NAN);
+  return DefaultCellPlanner()->CalcFramePose("tcp_c", request.waypoints.back()).translation();
+}
+
+// The touched point of DriveThroughTheCapture.
+const Eigen::Vector3d kTouchedPoint(0.7, 0.05, 0.1);
+
+// Drives the rig through touch, view and settle to a capture that takes `plans`; returns where
+// the view motion put the camera.
+Eigen::Vector3d DriveThroughTheCapture(Rig* rig, double* t, const GraspPlans& plans) {
   rig->StepAt(*t);  // asks for a touch
   Eigen::Isometry3d X_PT = Eigen::Isometry3d::Identity();
-  X_PT.translation() = Eigen::Vector3d(0.7, 0.05, 0.1);
+  X_PT.translation() = kTouchedPoint;
   rig->h.Fix("pen_touch", tracepen::PenTouch{1, *t, X_PT});
   rig->h.Fix("pen_tracking", tracepen::PenTracking{true, "ok"});
   tracepen::PenRoi roi;
   roi.p_R = X_PT.translation();
   roi.in_view = true;
   rig->h.Fix("pen_roi", roi);
-  auto finish_motion = [&] { FinishMotion(rig); };
   rig->StepAt(*t += 0.002);  // -> move to view
   rig->StepAt(*t += 0.002);  // requests the view motion
-  finish_motion();
+  const Eigen::Vector3d p_C = RequestedCameraPosition(rig);
+  FinishMotion(rig);
   rig->StepAt(*t += 0.002);  // -> settle
+  rig->h.Fix("grasp_plans", plans);
+  rig->StepAt(*t += 1.0);    // -> capture
+  rig->StepAt(*t += 0.002);  // the plans are taken
+  return p_C;
+}
+
+// A suction (or jaw) plan whose pre-grasp pose is home and whose approach moves joint 1 by
+// 0.05 rad in 10 samples.
+GraspPlans OnePlan(GraspTool tool = GraspTool::kSuction) {
   GraspPlans plans;
   plans.status = GraspPlans::Status::kOk;
   GraspPlan plan;
@@ -156,11 +176,14 @@ void DriveToTheApproach(Rig* rig, double* t, GraspTool tool = GraspTool::kSuctio
     plan.approach.push_back(q);
   }
   plans.plans.push_back(plan);
-  rig->h.Fix("grasp_plans", plans);
-  rig->StepAt(*t += 1.0);    // -> capture
-  rig->StepAt(*t += 0.002);  // plans taken: the move to the pre-grasp pose
+  return plans;
+}
+
+// Drives the rig through touch, view, settle and capture to the approach of OnePlan(tool).
+void DriveToTheApproach(Rig* rig, double* t, GraspTool tool = GraspTool::kSuction) {
+  DriveThroughTheCapture(rig, t, OnePlan(tool));
   ASSERT_EQ(rig->outcome().phase, PickPhase::kMoveToPreGrasp) << rig->outcome().message;
-  finish_motion();
+  FinishMotion(rig);
   rig->StepAt(*t += 0.002);  // the approach
   ASSERT_EQ(rig->outcome().phase, PickPhase::kApproach) << rig->outcome().message;
 }
@@ -458,6 +481,90 @@ TEST(PickSequencerTest, WithTouchAheadTheNextTouchIsAskedForOnceThePartIsOutOfTh
   EXPECT_DOUBLE_EQ(rig.outcome().cycle_time(), out_of_the_bin);
 }
 
+GraspPlans NothingExecutable(const std::string& why) {
+  GraspPlans plans;
+  plans.status = GraspPlans::Status::kNoFeasible;
+  plans.message = why;
+  return plans;
+}
+
+// From a capture that moved the camera on to the close look: its view motion, settle and capture,
+// which takes `plans`; returns where the view motion put the camera.
+Eigen::Vector3d DriveThroughTheCloseLook(Rig* rig, double* t, const GraspPlans& plans) {
+  EXPECT_EQ(rig->outcome().phase, PickPhase::kMoveToView) << rig->outcome().message;
+  rig->StepAt(*t += 0.002);  // requests the view motion
+  const Eigen::Vector3d p_C = RequestedCameraPosition(rig);
+  FinishMotion(rig);
+  rig->StepAt(*t += 0.002);  // -> settle
+  rig->h.Fix("grasp_plans", plans);
+  rig->StepAt(*t += 1.0);    // -> capture
+  rig->StepAt(*t += 0.002);  // the plans are taken
+  return p_C;
+}
+
+TEST(PickSequencerTest, WhereNothingIsExecutableTheCameraLooksAgainFromCloserOnce) {
+  PickSequencerConfig config = Config();
+  {  // Off (the sequencer's default): the first look's failure ends the cycle.
+    Rig rig(config);
+    double t = 0.0;
+    DriveThroughTheCapture(&rig, &t, NothingExecutable("the pad fits nowhere"));
+    ASSERT_TRUE(rig.outcome().done);
+    EXPECT_EQ(rig.outcome().cause, PickCause::kNoReachableGrasp);
+    EXPECT_EQ(rig.outcome().captures, 1);
+  }
+  config.close_view_height = 0.3;
+  for (const bool second_look_finds_a_plan : {true, false}) {
+    SCOPED_TRACE(second_look_finds_a_plan);
+    Rig rig(config);
+    double t = 0.0;
+    const Eigen::Vector3d first = DriveThroughTheCapture(&rig, &t, NothingExecutable("the pad fits nowhere"));
+    EXPECT_LT((first - kTouchedPoint - Eigen::Vector3d(0, 0, config.view_height)).norm(), 1e-6);
+    ASSERT_FALSE(rig.outcome().done) << rig.outcome().message;
+    const Eigen::Vector3d close = DriveThroughTheCloseLook(
+        &rig, &t, second_look_finds_a_plan ? OnePlan() : NothingExecutable("the rim runs off an edge"));
+    EXPECT_LT((close - kTouchedPoint - Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-6);
+    EXPECT_EQ(rig.outcome().captures, 2);
+    if (second_look_finds_a_plan) {
+      EXPECT_EQ(rig.outcome().phase, PickPhase::kMoveToPreGrasp) << rig.outcome().message;
+      continue;
+    }
+    // Once: the second failure ends the cycle, with the first look's cause and both reasons.
+    ASSERT_TRUE(rig.outcome().done);
+    EXPECT_EQ(rig.outcome().cause, PickCause::kNoReachableGrasp);
+    EXPECT_EQ(rig.outcome().message, "the pad fits nowhere; at the close look: the rim runs off an edge");
+  }
+}
+
+TEST(PickSequencerTest, AfterEveryPlanFailedItsGripTheCameraLooksAgainFromCloser) {
+  PickSequencerConfig config = Config();
+  config.close_view_height = 0.3;
+  for (const int max_attempts : {3, 1}) {
+    SCOPED_TRACE(max_attempts);
+    config.max_attempts = max_attempts;
+    Rig rig(config);
+    double t = 0.0;
+    DriveToTheApproach(&rig, &t);
+    FinishMotion(&rig);
+    rig.StepAt(t += 0.002);  // -> grip; the pad never seals
+    ASSERT_EQ(rig.outcome().phase, PickPhase::kGrip);
+    rig.StepAt(t += config.seal_timeout + 0.01);  // -> retreat
+    ASSERT_EQ(rig.outcome().phase, PickPhase::kRetreat);
+    FinishMotion(&rig);
+    rig.StepAt(t += 0.002);  // the only plan has failed
+    if (max_attempts == 1) {  // no attempt left to use what a second look finds
+      ASSERT_TRUE(rig.outcome().done);
+      EXPECT_EQ(rig.outcome().cause, PickCause::kNoSeal);
+      continue;
+    }
+    ASSERT_FALSE(rig.outcome().done) << rig.outcome().message;
+    const Eigen::Vector3d close = DriveThroughTheCloseLook(&rig, &t, NothingExecutable("nothing seen"));
+    EXPECT_LT((close - kTouchedPoint - Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-6);
+    ASSERT_TRUE(rig.outcome().done);
+    EXPECT_EQ(rig.outcome().cause, PickCause::kNoSeal);  // what went wrong first
+    EXPECT_NE(rig.outcome().message.find("; at the close look: nothing seen"), std::string::npos) << rig.outcome().message;
+  }
+}
+
 TEST(PickSequencerTest, EveryCauseHasAName) {
   for (const PickCause cause : AllPickCauses()) EXPECT_STRNE(PickCauseName(cause), "unknown");
   EXPECT_EQ(AllPickCauses().size(), 18u);
@@ -482,6 +589,12 @@ TEST(PickSequencerTest, RejectsBadConfig) {
   config = Config();
   config.touch_ahead_rise = -0.1;
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "touch_ahead_rise");
+  config = Config();
+  config.close_view_height = config.view_height;  // not closer
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument,
+                                  "close_view_height 0.450000 must be below view_height");
+  config.close_view_height = -0.3;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument, "close_view_height");
   config = Config();
   config.begin_with_previous_transfer = true;  // without touch_ahead no cycle leaves a part to carry
   TRACEPICK_EXPECT_THROWS_MESSAGE(PickSequencer(DefaultCellPlanner(), config), std::invalid_argument,

@@ -13,6 +13,7 @@ add_library(tracepick_cli_lib STATIC
   tracepick/diagram_command.cc
   tracepick/evaluate_command.cc
   tracepick/graphviz_render.cc
+  tracepick/policy_comparison.cc
   tracepick/progress_bar.cc
   tracepick/run_command.cc
   tracepick/simulate_command.cc

@@ -14,6 +14,7 @@
 
 #include "tracepick/apps/tracepick/command_util.h"
 #include "tracepick/apps/tracepick/graphviz_render.h"
+#include "tracepick/apps/tracepick/policy_comparison.h"
 #include "tracepick/apps/tracepick/progress_bar.h"
 #include "tracepick/apps/tracepick/simulate_report.h"
 #include "tracepick/apps/tracepick/version.h"
@@ -149,8 +150,10 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
   return run;
 }
 
-ReportInput MakeReport(const std::vector<PolicyRun>& runs, const std::string& command_line) {
+ReportInput MakeReport(const std::vector<PolicyRun>& runs, const std::string& command_line,
+                       std::vector<PolicyComparison> comparisons = {}) {
   ReportInput input;
+  input.comparisons = std::move(comparisons);
   input.title = "tracepick simulate";
   input.command_line = command_line;
   for (const PolicyRun& run : runs) {
@@ -231,7 +234,16 @@ int RunSimulate(const SimulateOptions& options, const std::string& command_line,
     runs.push_back(RunPolicy(config, catalogue, options, dir, out, err, interactive));
     if (configs.size() > 1) WritePickReport(dir / "report.html", MakeReport({runs.back()}, command_line));
   }
-  WritePickReport(root / "report.html", MakeReport(runs, command_line));
+  // Several policies ran the same trials: compare each pair trial by trial.
+  std::vector<PolicyComparison> comparisons;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    for (size_t j = i + 1; j < runs.size(); ++j) {
+      comparisons.push_back(ComparePolicies(runs[i].policy, runs[i].records, runs[j].policy, runs[j].records));
+      out << ComparisonLine(comparisons.back()) << "\n";
+    }
+  }
+  if (!comparisons.empty()) WriteTextFile(root / "comparison.json", ComparisonsToJson(comparisons));
+  WritePickReport(root / "report.html", MakeReport(runs, command_line, comparisons));
   out << "report: " << (root / "report.html").string() << "\n";
   return 0;
 }

@@ -295,6 +295,26 @@ std::string HeadlineTable(const std::vector<ReportRun>& runs) {
   return html.str();
 }
 
+std::string ComparisonSection(const std::vector<PolicyComparison>& comparisons) {
+  if (comparisons.empty()) return "";
+  std::ostringstream html;
+  html << "<section id=\"comparison\"><h2>Paired comparison</h2><table class=\"metrics\"><thead><tr><th>Policies</th>"
+          "<th>Paired trials</th><th>Only the first succeeded</th><th>Only the second</th><th>Difference (95&nbsp;% CI)"
+          "</th><th>McNemar p</th></tr></thead><tbody>";
+  for (const PolicyComparison& c : comparisons) {
+    html << "<tr><td>" << Escape(c.a) << " vs " << Escape(c.b) << "</td><td>" << c.paired_trials << "</td><td>"
+         << c.only_a << "</td><td>" << c.only_b << "</td><td><span class=\"" << (c.a_better() ? "ok" : "") << "\">"
+         << (c.difference >= 0.0 ? "+" : "") << Fixed(100.0 * c.difference, 1) << " points</span><br><span class=\"sub\">"
+         << Fixed(100.0 * c.difference_ci95.lo, 1) << " to " << Fixed(100.0 * c.difference_ci95.hi, 1)
+         << "</span></td><td>" << (c.p_value < 0.001 ? std::string("&lt; 0.001") : Fixed(c.p_value, 3)) << "</td></tr>";
+  }
+  html << "</tbody></table><p class=\"note\">Every policy ran the same trials (same bins, touches and sensor "
+          "noise), so they are compared trial by trial: only the trials where exactly one of the two succeeded "
+          "tell them apart. Difference in success rate with its Agresti&#8211;Min interval; two-sided exact "
+          "McNemar test (below 0.05: a real difference, in green where the first is ahead).</p></section>";
+  return html.str();
+}
+
 std::string PerPartSection(const std::vector<ReportRun>& runs) {
   std::set<std::string> parts;
   for (const auto& run : runs)
@@ -502,6 +522,7 @@ std::string RenderPickReport(const ReportInput& input) {
   if (!input.command_line.empty()) html << "<p><code>" << Escape(input.command_line) << "</code></p>";
   html << "</header>\n<main>\n<section id=\"headline\"><h2>Headline</h2>" << HeadlineTable(input.runs)
        << "</section>\n"
+       << ComparisonSection(input.comparisons) << "\n"
        << PerPartSection(input.runs) << "\n"
        << CountSection(
               "failures", "Failure causes", input.runs, [](const PickSummary& s) -> const auto& { return s.failures; },

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "tracepick/apps/tracepick/policy_comparison.h"
 #include "tracepick/diagrams/pick_metrics.h"
 #include "tracepick/diagrams/pick_trial_record.h"
 #include "tracepick/perception/depth_image.h"
@@ -47,6 +48,8 @@ struct ReportInput {
   std::string title{"tracepick simulate"};
   std::string command_line;         ///< the command that produced the run, shown verbatim
   std::vector<ReportRun> runs;      ///< one or more policies, shown side by side in this order
+  /// Paired comparisons of the runs (ComparePolicies), shown under the headline; may be empty.
+  std::vector<PolicyComparison> comparisons;
   std::string diagram_svg;          ///< Graphviz SVG of the pick diagram; "" leaves it out
   std::vector<ReportImage> images;  ///< sampled trials; may be empty
 };

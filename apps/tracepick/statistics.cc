@@ -26,6 +26,37 @@ Interval WilsonInterval(std::int64_t successes, std::int64_t trials, double z) {
   return {successes == 0 ? 0.0 : std::max(0.0, center - half), successes == trials ? 1.0 : std::min(1.0, center + half)};
 }
 
+double McNemarExactP(std::int64_t b, std::int64_t c) {
+  if (b < 0 || c < 0) {
+    throw std::invalid_argument("McNemarExactP: discordant counts must be >= 0, got " + std::to_string(b) + " and " +
+                                std::to_string(c));
+  }
+  const std::int64_t n = b + c;
+  if (n == 0) return 1.0;
+  const std::int64_t k_max = std::min(b, c);
+  // P(X <= k_max) by summing binomial terms in log space (n may be many thousands).
+  const double log_half_n = static_cast<double>(n) * std::log(0.5);
+  double tail = 0.0;
+  for (std::int64_t k = 0; k <= k_max; ++k) {
+    const double log_choose = std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(k) + 1.0) -
+                              std::lgamma(static_cast<double>(n - k) + 1.0);
+    tail += std::exp(log_choose + log_half_n);
+  }
+  return std::min(1.0, 2.0 * tail);
+}
+
+Interval PairedDifferenceInterval(std::int64_t b, std::int64_t c, std::int64_t n, double z) {
+  if (b < 0 || c < 0 || n <= 0 || b + c > n) {
+    throw std::invalid_argument("PairedDifferenceInterval: need b, c >= 0, n > 0 and b + c <= n, got b " +
+                                std::to_string(b) + ", c " + std::to_string(c) + ", n " + std::to_string(n));
+  }
+  if (!(z > 0.0) || !std::isfinite(z)) throw std::invalid_argument("PairedDifferenceInterval: z must be positive and finite");
+  const double b1 = static_cast<double>(b) + 0.5, c1 = static_cast<double>(c) + 0.5, n1 = static_cast<double>(n) + 2.0;
+  const double difference = (b1 - c1) / n1;
+  const double half = z * std::sqrt(std::max(0.0, (b1 + c1) / n1 - difference * difference) / n1);
+  return {std::max(-1.0, difference - half), std::min(1.0, difference + half)};
+}
+
 double Mean(const std::vector<double>& values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());

@@ -6,6 +6,8 @@ tracepick_add_test(progress_bar_test progress_bar_test.cc)
 target_link_libraries(progress_bar_test PRIVATE tracepick_cli_lib)
 tracepick_add_test(statistics_test statistics_test.cc)
 target_link_libraries(statistics_test PRIVATE tracepick_cli_lib)
+tracepick_add_test(policy_comparison_test policy_comparison_test.cc)
+target_link_libraries(policy_comparison_test PRIVATE tracepick_cli_lib nlohmann_json::nlohmann_json)
 
 # Runs build/apps/tracepick as a user would (exit codes, files written, thread independence).
 tracepick_add_test(cli_test cli_test.cc)

@@ -313,6 +313,26 @@ TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
   EXPECT_EQ(a, b);
 }
 
+// A comma list runs each policy on the same trials into DIR/<policy>/ and compares them pair
+// by pair in DIR/comparison.json.
+TEST_F(SimulateCliTest, SeveralPoliciesAreComparedTrialByTrial) {
+  const fs::path out = dir_ / "both";
+  const Outcome run = Tracepick({"simulate", "--config", TinyConfig().string(), "--policy", "pen,analytic", "--trials",
+                                 "2", "--seed", "5", "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* policy : {"pen", "analytic"}) EXPECT_TRUE(fs::exists(out / policy / "trials.jsonl")) << policy;
+  const auto comparison = nlohmann::json::parse(ReadWholeFile(out / "comparison.json"));
+  ASSERT_EQ(comparison.size(), 1u);
+  EXPECT_EQ(comparison[0]["a"], "pen");
+  EXPECT_EQ(comparison[0]["b"], "analytic");
+  EXPECT_EQ(comparison[0]["paired_trials"], 2);
+  EXPECT_EQ(comparison[0]["both_succeeded"].get<int>() + comparison[0]["only_a"].get<int>() +
+                comparison[0]["only_b"].get<int>() + comparison[0]["both_failed"].get<int>(),
+            2);
+  EXPECT_NE(run.out.find("pen vs analytic: "), std::string::npos) << run.out;
+  EXPECT_NE(ReadWholeFile(out / "report.html").find("Paired comparison"), std::string::npos);
+}
+
 TEST_F(SimulateCliTest, ABadConfigFailsBeforeAnyTrial) {
   const fs::path config = dir_ / "bad.yaml";
   std::ofstream(config) << "scene: {parts_per_bin: 2, pools: 1}\n";

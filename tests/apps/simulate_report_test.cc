@@ -136,6 +136,17 @@ TEST_F(SimulateReportTest, ShowsTheHeadlineNumbersSideBySide) {
   EXPECT_FALSE(Contains(html, "nan")) << "no NaN may reach the page";
 }
 
+TEST_F(SimulateReportTest, ShowsThePairedComparisonOnlyWhenGiven) {
+  ReportInput input;
+  input.runs = {FcnRun(), PenRun()};
+  EXPECT_FALSE(Contains(RenderPickReport(input), "Paired comparison"));
+  input.comparisons = {ComparePolicies("fcn", FcnRun().records, "pen", PenRun().records)};
+  const std::string html = RenderPickReport(input);
+  EXPECT_TRUE(Contains(html, "<h2>Paired comparison</h2>"));
+  EXPECT_TRUE(Contains(html, "<td>fcn vs pen</td><td>5</td>")) << "trials 0-4 are in both runs";
+  EXPECT_TRUE(Contains(html, "McNemar"));
+}
+
 TEST_F(SimulateReportTest, NoFailureShowsCensoredMtbf) {
   std::vector<PickTrialRecord> r = {Trial("analytic", 3, 0, "flange", "jaw", true, "", 2.0),
                                     Trial("analytic", 3, 1, "flange", "jaw", true, "", 2.0)};

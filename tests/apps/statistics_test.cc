@@ -49,6 +49,34 @@ TEST(StatisticsTest, WilsonIntervalEdgeCasesAndErrors) {
   EXPECT_THROW(WilsonInterval(1, 10, 0.0), std::invalid_argument);
 }
 
+// Exact binomial tails, by hand: 2 x 0.5^10; 2 x 21700 / 2^20 (k <= 5 of 20); an even split.
+TEST(StatisticsTest, McNemarExactPMatchesTheBinomialTail) {
+  EXPECT_DOUBLE_EQ(McNemarExactP(0, 0), 1.0);
+  EXPECT_NEAR(McNemarExactP(10, 0), 0.001953125, 1e-12);
+  EXPECT_NEAR(McNemarExactP(0, 10), 0.001953125, 1e-12);
+  EXPECT_NEAR(McNemarExactP(15, 5), 0.0413894653, 1e-9);
+  EXPECT_DOUBLE_EQ(McNemarExactP(5, 5), 1.0);
+  // Thousands of discordant pairs (log-space sums): close to the normal approximation's 0.32.
+  EXPECT_NEAR(McNemarExactP(5000, 5100), 0.3245815, 1e-5);
+  EXPECT_THROW(McNemarExactP(-1, 3), std::invalid_argument);
+}
+
+TEST(StatisticsTest, PairedDifferenceIntervalIsTheAgrestiMinInterval) {
+  // b 15, c 5 of 100: (15.5 - 5.5) / 102 = 0.098 +- 1.96 sqrt((21 / 102 - 0.098^2) / 102).
+  const Interval d = PairedDifferenceInterval(15, 5, 100);
+  EXPECT_NEAR(d.lo, 0.0120635, 1e-6);
+  EXPECT_NEAR(d.hi, 0.1840149, 1e-6);
+  const Interval even = PairedDifferenceInterval(7, 7, 50);
+  EXPECT_NEAR(even.lo, -even.hi, 1e-12);
+  const Interval more = PairedDifferenceInterval(70, 70, 500);
+  EXPECT_LT(more.hi, even.hi);  // narrower with more pairs
+  const Interval all = PairedDifferenceInterval(3, 0, 3);
+  EXPECT_LE(all.hi, 1.0);
+  EXPECT_THROW(PairedDifferenceInterval(6, 5, 10), std::invalid_argument);  // more discordant than pairs
+  EXPECT_THROW(PairedDifferenceInterval(1, 1, 0), std::invalid_argument);
+  EXPECT_THROW(PairedDifferenceInterval(1, 1, 10, 0.0), std::invalid_argument);
+}
+
 TEST(StatisticsTest, MeanAndNearestRankPercentile) {
   std::vector<double> values;
   for (int i = 20; i >= 1; --i) values.push_back(i);  // unsorted on purpose

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "tracepick/perception/dataset/sample_builder.h"
 #include "tracepick/perception/fcn/fcn_predictor.h"
 #include "tracepick/perception/fcn/torch_runtime.h"
+#include "tracepick/perception/proposers/analytic_grasp_proposer.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 
 namespace tracepick::apps {
@@ -89,6 +91,10 @@ CLI::App* AddEvaluateCommand(CLI::App* parent, EvaluateOptions* o) {
   evaluate->add_option("--threads", o->threads, "libtorch threads (0 = one per hardware thread)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  evaluate->add_option("--baseline", o->baseline,
+                       "Score a baseline on the same samples instead of the networks: analytic (the pick "
+                       "diagram's geometric proposer; needs camera.json)")
+      ->check(CLI::IsMember({"analytic"}));
   evaluate->add_option("--precision", o->precision,
                        "Inference precision: fp32, bf16 (faster where the CPU has AVX-512 BF16), auto")
       ->capture_default_str()
@@ -97,8 +103,14 @@ CLI::App* AddEvaluateCommand(CLI::App* parent, EvaluateOptions* o) {
 }
 
 int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err, bool err_is_terminal) {
+  const bool analytic = o.baseline == "analytic";
+  if (!o.baseline.empty() && !analytic) throw std::invalid_argument("evaluate: unknown baseline '" + o.baseline + "'");
+  if (analytic && (!o.suction_model.empty() || !o.grasp_model.empty())) {
+    throw std::invalid_argument("evaluate: --baseline scores the baseline instead of models; leave out --suction-model "
+                                "and --grasp-model");
+  }
   std::string suction_model = o.suction_model, grasp_model = o.grasp_model;
-  if (suction_model.empty() && grasp_model.empty()) {
+  if (!analytic && suction_model.empty() && grasp_model.empty()) {
     suction_model = motion::FindModelFile("fcn/suction.pt");
     grasp_model = motion::FindModelFile("fcn/grasp.pt");
     err << "evaluate: the shipped models " << suction_model << " and " << grasp_model << "\n";
@@ -106,13 +118,19 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err, 
   SetTorchThreads(o.threads);
   FcnPredictorConfig predictor_config;
   predictor_config.precision = ParseFcnPrecision(o.precision);
-  const FcnPredictor predictor = FcnPredictor::FromFiles(suction_model, grasp_model, predictor_config);
+  std::optional<FcnPredictor> predictor;
+  if (!analytic) predictor = FcnPredictor::FromFiles(suction_model, grasp_model, predictor_config);
   const LoadedDataset dataset = LoadDataset(o.data, BadSamplePolicy::kSkipAndReport);
   for (const DatasetIssue& issue : dataset.skipped) err << "evaluate: skipped " << issue.file << ": " << issue.reason << "\n";
 
+  // The baseline sees the crops the shipped networks see (their preprocessing is the default).
   SampleBuilderConfig builder;
-  builder.preprocess = predictor.config().preprocess;
-  builder.grasp.max_width_px = predictor.config().grasp_max_width_px;
+  if (predictor) {
+    builder.preprocess = predictor->config().preprocess;
+    builder.grasp.max_width_px = predictor->config().grasp_max_width_px;
+  }
+  const bool score_suction = analytic || predictor->has_suction();
+  const bool score_grasp = analytic || predictor->has_grasp();
   const fs::path out_path(o.out);
   const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
   const fs::path overlay_dir = dir / "overlays";
@@ -122,7 +140,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err, 
   FcnEvaluation evaluation;
   int suction_overlays = 0, grasp_overlays = 0;
   ProgressBar::Options bar_options;
-  bar_options.label = "evaluate";
+  bar_options.label = analytic ? "evaluate analytic" : "evaluate";
   bar_options.unit = "frames";
   bar_options.interactive = err_is_terminal;
   ProgressBar bar(err, static_cast<std::int64_t>(dataset.frames.size()), bar_options);
@@ -137,13 +155,31 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err, 
       bar.Update(++done);
       continue;
     }
+    if (analytic && !frame.intrinsics) {
+      throw std::runtime_error("evaluate: --baseline analytic needs the camera intrinsics, but " + frame.Name() +
+                               " has no camera.json in " + frame.recording_dir);
+    }
+    // The baseline's candidates for a crop: the proposer on the full image, the crop's centre as
+    // the pen point (where the crop is centred for the networks).
+    const auto propose = [&](const FcnSample& s) {
+      const Eigen::Vector2d center = s.window.ToFull(Eigen::Vector2d::Constant(s.window.size / 2));  // CenteredAt's pixel
+      return ProposeAnalyticGrasps(depth, *frame.intrinsics, center);
+    };
     // The thesis's protocol (5.1): one crop per label, centred on it; the criterion asks
     // whether the best pixel of the prediction hits a label of that crop.
-    if (predictor.has_suction()) {
+    if (score_suction) {
       for (const FcnSample& s : BuildTrainingSamples(frame, depth, FcnTask::kSuction, builder)) {
-        const FcnPrediction p = predictor.PredictCrop(s.input, CropWindow{0, 0, builder.preprocess.crop_size});
-        const Eigen::Vector2d uv(p.suction.u, p.suction.v);
-        const bool success = SuctionSuccess(uv, s.suction_discs);
+        std::optional<Eigen::Vector2d> uv;
+        if (analytic) {
+          const GraspCandidates c = propose(s);
+          if (!c.suction.empty() && c.suction.front().found) {
+            uv = s.window.ToCrop(Eigen::Vector2d(c.suction.front().u, c.suction.front().v));
+          }
+        } else {
+          const FcnPrediction p = predictor->PredictCrop(s.input, CropWindow{0, 0, builder.preprocess.crop_size});
+          uv = Eigen::Vector2d(p.suction.u, p.suction.v);
+        }
+        const bool success = uv && SuctionSuccess(*uv, s.suction_discs);  // no candidate: a miss
         evaluation.AddSuction(s.part, success);
         if (suction_overlays < o.overlays) {
           cv::Mat image = OverlayBase(s.input);
@@ -151,28 +187,46 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err, 
             cv::circle(image, ToOverlay(d.head<2>()), static_cast<int>(std::lround(d.z() * kOverlayScale)), green, 2,
                        cv::LINE_AA);
           }
-          cv::drawMarker(image, ToOverlay(uv), success ? green : red, cv::MARKER_CROSS, 18, 2);
+          if (uv) cv::drawMarker(image, ToOverlay(*uv), success ? green : red, cv::MARKER_CROSS, 18, 2);
           Write(overlay_dir / FileName(s.name, "suction"), image);
           ++suction_overlays;
         }
       }
     }
-    if (predictor.has_grasp()) {
+    if (score_grasp) {
       for (const FcnSample& s : BuildTrainingSamples(frame, depth, FcnTask::kGrasp, builder)) {
-        const FcnPrediction p = predictor.PredictCrop(s.input, CropWindow{0, 0, builder.preprocess.crop_size});
-        GraspRectangle rect;
-        rect.center = Eigen::Vector2d(p.grasp.u, p.grasp.v);
-        rect.theta = p.grasp.theta;
-        // Without a width channel: the labels' typical width is unknown, use GG-CNN's default.
-        rect.width = p.grasp.width_px > 0.0 ? p.grasp.width_px : GraspDecodeConfig{}.default_width_px;
-        rect.height = builder.grasp.jaw_height_px;
-        const GraspOutcome outcome = EvaluateGrasp(rect, s.grasps);
+        std::optional<GraspRectangle> rect;
+        if (analytic) {
+          const GraspCandidates c = propose(s);
+          if (!c.grasp.empty() && c.grasp.front().found) {
+            const GraspCandidate& g = c.grasp.front();
+            rect.emplace();
+            rect->center = s.window.ToCrop(Eigen::Vector2d(g.u, g.v));
+            rect->theta = g.theta;
+            rect->width = g.width_px;
+          }
+        } else {
+          const FcnPrediction p = predictor->PredictCrop(s.input, CropWindow{0, 0, builder.preprocess.crop_size});
+          rect.emplace();
+          rect->center = Eigen::Vector2d(p.grasp.u, p.grasp.v);
+          rect->theta = p.grasp.theta;
+          // Without a width channel: the labels' typical width is unknown, use GG-CNN's default.
+          rect->width = p.grasp.width_px > 0.0 ? p.grasp.width_px : GraspDecodeConfig{}.default_width_px;
+        }
+        GraspOutcome outcome;  // no candidate: a miss
+        if (rect) {
+          rect->height = builder.grasp.jaw_height_px;
+          outcome = EvaluateGrasp(*rect, s.grasps);
+        }
         evaluation.AddGrasp(s.part, outcome);
         if (grasp_overlays < o.overlays) {
           cv::Mat image = OverlayBase(s.input);
           for (const GraspRectangle& g : s.grasps) DrawRectangle(&image, g, green);
-          DrawRectangle(&image, rect, outcome.success ? green : red);
-          cv::drawMarker(image, ToOverlay(rect.center), outcome.position_success ? green : red, cv::MARKER_CROSS, 14, 2);
+          if (rect) {
+            DrawRectangle(&image, *rect, outcome.success ? green : red);
+            cv::drawMarker(image, ToOverlay(rect->center), outcome.position_success ? green : red, cv::MARKER_CROSS, 14,
+                           2);
+          }
           Write(overlay_dir / FileName(s.name, "grasp"), image);
           ++grasp_overlays;
         }

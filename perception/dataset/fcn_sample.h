@@ -7,6 +7,7 @@
 
 #include "tracepick/perception/float_image.h"
 #include "tracepick/perception/labels/grasp_rectangle.h"
+#include "tracepick/perception/labels/preprocessing.h"
 
 namespace tracepick::perception {
 
@@ -19,6 +20,9 @@ enum class FcnTask { kSuction, kGrasp };
 struct FcnSample {
   std::string name;  ///< where it came from (file stem + crop), for reports
   std::string part;  ///< part name for per-part tables (thesis table 5.1); may be empty
+  /// Where the crop lies in the frame's full image (a baseline that works on the full image maps
+  /// its answers into crop pixels with it).
+  CropWindow window;
 
   /// The normalized depth crop in [0, 1] (holes filled), the network input.
   FloatImage input;

@@ -78,6 +78,7 @@ std::vector<FcnSample> BuildTrainingSamples(const DatasetFrame& frame, const Dep
     }
     const CropWindow window = CropWindow::CenteredAt(c.x(), c.y(), config.preprocess.crop_size);
     sample.part = frame.part;
+    sample.window = window;
     try {
       sample.input = PreprocessDepth(depth, window, config.preprocess);
     } catch (const std::runtime_error& e) {
@@ -97,6 +98,7 @@ RuntimeCrop BuildRuntimeSample(const DepthImage& depth, const Eigen::Vector2d& c
   std::ostringstream name;
   name << "runtime@(" << center.x() << ", " << center.y() << ")";
   r.sample.name = name.str();
+  r.sample.window = r.window;
   r.sample.input = PreprocessDepth(depth, r.window, config.preprocess);
   return r;
 }

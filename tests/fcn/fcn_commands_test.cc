@@ -115,6 +115,48 @@ TEST(FcnCommandsTest, TrainThenEvaluateOnAToyDataset) {
   EXPECT_NE(shipped_err.str().find("fcn/grasp.pt"), std::string::npos) << shipped_err.str();
 }
 
+// `evaluate --baseline analytic`: the geometric proposer scored on the samples the networks see.
+TEST(FcnCommandsTest, TheAnalyticBaselineIsScoredOnTheSameSamples) {
+  const fs::path root = Fresh("baseline");
+  perception::ToyDatasetConfig toy;
+  toy.frames_per_part = 3;
+  perception::WriteToyDataset((root / "data").string(), toy);
+  const auto rates = [](const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+  };
+  EvaluateOptions evaluate;
+  evaluate.data = (root / "data").string();
+  evaluate.overlays = 1;
+  evaluate.threads = 1;
+  evaluate.out = (root / "fcn" / "evaluation.json").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(RunEvaluate(evaluate, out, err, false), 0) << err.str();  // the shipped networks
+  evaluate.baseline = "analytic";
+  evaluate.out = (root / "analytic" / "evaluation.json").string();
+  std::ostringstream table;
+  ASSERT_EQ(RunEvaluate(evaluate, table, err, false), 0) << err.str();
+  const nlohmann::json fcn = rates((root / "fcn" / "evaluation.json").string());
+  const nlohmann::json analytic = rates(evaluate.out);
+  EXPECT_EQ(analytic["suction_samples"], fcn["suction_samples"]);
+  EXPECT_EQ(analytic["grasp_samples"], fcn["grasp_samples"]);
+  EXPECT_GT(analytic["suction_samples"].get<int>(), 0);
+  // The toy parts' tops are flat and their labels at the middle: the planes find them.
+  EXPECT_GE(analytic["suction_success_rate"].get<double>(), 0.8) << analytic.dump();
+  EXPECT_GE(analytic["grasp_position_success_rate"].get<double>(), 0.5) << analytic.dump();
+  EXPECT_NE(table.str().find("total"), std::string::npos) << table.str();
+  EXPECT_TRUE(fs::exists(root / "analytic" / "overlays"));
+
+  // Bad input, named: a model with the baseline, a frame without intrinsics.
+  evaluate.suction_model = (root / "no.pt").string();
+  TRACEPICK_EXPECT_THROWS_MESSAGE(RunEvaluate(evaluate, out, err, false), std::invalid_argument,
+                                  "leave out --suction-model");
+  evaluate.suction_model.clear();
+  fs::remove(root / "data" / "box" / "rec_00" / "camera.json");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(RunEvaluate(evaluate, out, err, false), std::runtime_error,
+                                  "needs the camera intrinsics, but box/rec_00/");
+}
+
 TEST(FcnCommandsTest, HelpWorksForBothSubcommands) {
   int status = 0;
   const std::string train = RunCommand(std::string(TRACEPICK_CLI) + " train --help", &status);
@@ -124,7 +166,7 @@ TEST(FcnCommandsTest, HelpWorksForBothSubcommands) {
   }
   const std::string evaluate = RunCommand(std::string(TRACEPICK_CLI) + " evaluate --help", &status);
   EXPECT_EQ(status, 0) << evaluate;
-  for (const char* option : {"--data", "--suction-model", "--grasp-model", "--out"}) {
+  for (const char* option : {"--data", "--suction-model", "--grasp-model", "--baseline", "--out"}) {
     EXPECT_NE(evaluate.find(option), std::string::npos) << option;
   }
   RunCommand(std::string(TRACEPICK_CLI) + " train --data /nonexistent --model suction --out x.pt", &status);

@@ -111,6 +111,11 @@ CLI::App* AddTrainCommand(CLI::App* parent, TrainOptions* o) {
   train->add_option("--validation-fraction", o->validation_fraction, "Share of each part's frames for validation")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.9));
+  train->add_option("--split-by", o->split_by,
+                    "What the validation split deals out per part: frame (the thesis) or recording (whole scenes, "
+                    "so views of one scene are never on both sides)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"frame", "recording"}));
   train->add_option("--crop-size", o->crop_size, "Crop side in px (thesis: 156)")->capture_default_str()->check(
       CLI::Range(8, 2048));
   train->add_option("--flip-copies", o->flip_copies, "Vertically flipped copies per training sample (thesis: 1)")
@@ -148,7 +153,8 @@ int RunTrain(const TrainOptions& o, std::ostream& out, std::ostream& err, bool e
 
   const LoadedDataset dataset = LoadDataset(o.data, BadSamplePolicy::kSkipAndReport);
   for (const DatasetIssue& issue : dataset.skipped) err << "train: skipped " << issue.file << ": " << issue.reason << "\n";
-  const DatasetSplit split = SplitDataset(dataset.frames, o.validation_fraction, 0.0, o.seed);
+  const DatasetSplit split =
+      SplitDataset(dataset.frames, o.validation_fraction, 0.0, o.seed, ParseSplitUnit(o.split_by));
 
   SampleBuilderConfig builder;
   builder.preprocess.crop_size = o.crop_size;

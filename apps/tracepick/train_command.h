@@ -20,6 +20,9 @@ struct TrainOptions {
   double learning_rate{1e-3};
   int patience{0};                  ///< early stopping; 0 = off
   double validation_fraction{0.15};  ///< thesis: 240 of 1704 suction samples
+  /// What the validation split deals out per part: "frame" (the thesis) or "recording" (whole
+  /// scenes, so no scene is on both sides; perception::SplitUnit).
+  std::string split_by{"frame"};
   int crop_size{156};
   int flip_copies{1};               ///< vertically flipped copies per training sample (thesis)
   double crop_jitter_px{0.0};       ///< training crops' centre offset from the label (SampleBuilderConfig)

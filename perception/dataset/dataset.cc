@@ -226,7 +226,7 @@ void WriteCameraFile(const CameraIntrinsics& k, const std::string& path) {
 }
 
 DatasetSplit SplitDataset(const std::vector<DatasetFrame>& frames, double validation_fraction,
-                          double test_fraction, std::uint64_t seed) {
+                          double test_fraction, std::uint64_t seed, SplitUnit unit) {
   if (!(validation_fraction >= 0.0 && test_fraction >= 0.0 &&
         validation_fraction + test_fraction <= 1.0)) {
     std::ostringstream os;
@@ -234,21 +234,41 @@ DatasetSplit SplitDataset(const std::vector<DatasetFrame>& frames, double valida
        << test_fraction << " must be >= 0 and sum to <= 1";
     throw std::invalid_argument(os.str());
   }
-  std::map<std::string, std::vector<size_t>> by_part;
-  for (size_t i = 0; i < frames.size(); ++i) by_part[frames[i].part].push_back(i);
+  // Per part, the units in a fixed order: each frame alone, or each recording's frames.
+  std::map<std::string, std::map<std::string, std::vector<size_t>>> by_part;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::string key = unit == SplitUnit::kRecording ? frames[i].recording_dir : std::string();
+    by_part[frames[i].part][key].push_back(i);
+  }
   DatasetSplit s;
   std::mt19937_64 rng(seed);
-  for (auto& [part, idx] : by_part) {
+  for (auto& [part, recordings] : by_part) {
+    std::vector<std::vector<size_t>> units;
+    for (auto& [recording, idx] : recordings) {
+      if (unit == SplitUnit::kRecording) {
+        units.push_back(idx);
+      } else {
+        for (const size_t i : idx) units.push_back({i});
+      }
+    }
     // Fisher-Yates with our own draws: std::shuffle's algorithm differs between libraries.
-    for (size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng() % i]);
-    const size_t n = idx.size();
-    const size_t nv = static_cast<size_t>(std::lround(validation_fraction * n));
-    const size_t nt = std::min(n - nv, static_cast<size_t>(std::lround(test_fraction * n)));
+    for (size_t i = units.size(); i > 1; --i) std::swap(units[i - 1], units[rng() % i]);
+    const size_t n = units.size();
+    size_t nv = static_cast<size_t>(std::lround(validation_fraction * n));
+    size_t nt = std::min(n - nv, static_cast<size_t>(std::lround(test_fraction * n)));
+    if (unit == SplitUnit::kRecording && n == 1) nv = nt = 0;  // one scene cannot be split
     for (size_t k = 0; k < n; ++k) {
-      (k < nv ? s.validation : k < nv + nt ? s.test : s.train).push_back(frames[idx[k]]);
+      auto& side = k < nv ? s.validation : k < nv + nt ? s.test : s.train;
+      for (const size_t i : units[k]) side.push_back(frames[i]);
     }
   }
   return s;
+}
+
+SplitUnit ParseSplitUnit(const std::string& text) {
+  if (text == "frame") return SplitUnit::kFrame;
+  if (text == "recording") return SplitUnit::kRecording;
+  throw std::invalid_argument("unknown split unit '" + text + "' (frame or recording)");
 }
 
 std::string HashDatasetFiles(const std::vector<DatasetFrame>& frames) {

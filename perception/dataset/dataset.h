@@ -99,15 +99,24 @@ struct DatasetPaths {
   static std::string LabelImagePath(const std::string& id);
 };
 
-/// Train / validation / test split like thesis table 3.1: per part, frames are shuffled with
-/// `seed` and the first round(fraction * n) go to validation, the next to test, the rest to
-/// training. Deterministic for a given dataset and seed. Throws std::invalid_argument for
+/// What SplitDataset shuffles and deals out: single frames (the thesis), or whole recordings, so
+/// that the views of one scene (a generated dataset's `scene_NNN`) never land on both sides of
+/// the split: neighbouring views of one scene are nearly the same image, and a validation or test
+/// frame whose scene was trained on measures memory, not generalisation.
+enum class SplitUnit { kFrame, kRecording };
+
+/// Train / validation / test split like thesis table 3.1: per part, the units (frames or
+/// recordings) are shuffled with `seed` and the first round(fraction * n) go to validation, the
+/// next to test, the rest to training. With kRecording a part with one recording goes to
+/// training whole. Deterministic for a given dataset and seed. Throws std::invalid_argument for
 /// fractions outside [0, 1] or summing above 1.
 struct DatasetSplit {
   std::vector<DatasetFrame> train, validation, test;
 };
 DatasetSplit SplitDataset(const std::vector<DatasetFrame>& frames, double validation_fraction,
-                          double test_fraction, std::uint64_t seed);
+                          double test_fraction, std::uint64_t seed, SplitUnit unit = SplitUnit::kFrame);
+/// "frame" | "recording"; throws std::invalid_argument naming the text otherwise.
+SplitUnit ParseSplitUnit(const std::string& text);
 
 /// A 64-bit FNV-1a hash (16 hex digits) over every frame's label and depth file contents, in
 /// frame order: models record it so one can tell which data they were trained on.

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -154,6 +157,44 @@ TEST(DatasetTest, SplitIsPerPartAndSeeded) {
   for (size_t i = 0; i < s.validation.size(); ++i) EXPECT_EQ(s.validation[i].id, t.validation[i].id);
   TRACEPICK_EXPECT_THROWS_MESSAGE(SplitDataset(frames, 0.8, 0.5, 1), std::invalid_argument,
                                   "sum to <= 1");
+}
+
+TEST(DatasetTest, SplitByRecordingKeepsEachSceneOnOneSide) {
+  // Part a: 5 scenes of 3 views; part b: one scene of 4 views.
+  std::vector<DatasetFrame> frames;
+  for (int scene = 0; scene < 5; ++scene) {
+    for (int view = 0; view < 3; ++view) {
+      DatasetFrame f;
+      f.part = "a";
+      f.recording_dir = "data/a/scene_00" + std::to_string(scene);
+      f.id = std::to_string(view);
+      frames.push_back(f);
+    }
+  }
+  for (int view = 0; view < 4; ++view) {
+    DatasetFrame f;
+    f.part = "b";
+    f.recording_dir = "data/b/scene_000";
+    f.id = std::to_string(view);
+    frames.push_back(f);
+  }
+  const DatasetSplit s = SplitDataset(frames, 0.2, 0.2, 7, SplitUnit::kRecording);
+  ASSERT_EQ(s.validation.size(), 3u);  // one scene of a: all its views
+  ASSERT_EQ(s.test.size(), 3u);        // another one
+  EXPECT_EQ(s.train.size(), 9u + 4u);  // the rest, and b's only scene whole
+  std::set<std::string> train_scenes;
+  for (const DatasetFrame& f : s.train) train_scenes.insert(f.recording_dir);
+  for (const auto* side : {&s.validation, &s.test}) {
+    for (const DatasetFrame& f : *side) {
+      EXPECT_EQ(f.recording_dir, side->front().recording_dir);
+      EXPECT_EQ(train_scenes.count(f.recording_dir), 0u) << f.recording_dir << " is on both sides";
+    }
+  }
+  EXPECT_NE(s.validation.front().recording_dir, s.test.front().recording_dir);
+  // Frames (the default) split the same data view by view.
+  EXPECT_EQ(SplitDataset(frames, 0.2, 0.2, 7).validation.size(), 3u + 1u);  // round(0.2 * 15) + round(0.2 * 4)
+  EXPECT_EQ(ParseSplitUnit("recording"), SplitUnit::kRecording);
+  TRACEPICK_EXPECT_THROWS_MESSAGE(ParseSplitUnit("scene"), std::invalid_argument, "unknown split unit 'scene'");
 }
 
 TEST(SampleBuilderTest, TrainingCropsAreCentredOnTheLabels) {

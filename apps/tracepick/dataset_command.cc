@@ -7,8 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "tracepick/apps/tracepick/progress_bar.h"
+#include "tracepick/diagrams/pick_setup.h"
 #include "tracepick/perception/dataset/toy_dataset.h"
 #include "tracepick/plants/synthetic/dataset_generator.h"
+#include "tracepick/systems/motion/kinematics/models_directory.h"
+#include "tracepick/systems/pick/pick_motion_planner.h"
 
 namespace tracepick::apps {
 
@@ -103,6 +106,9 @@ CLI::App* AddDatasetGenerateCommand(CLI::App* parent, GenerateDatasetOptions* op
                   "Best-ranked free antipodal jaw grasps (graspO lines) kept per part in a frame (default " +
                       num(defaults.grasp_projection.max_grasps) + "; 0 = no grasp labels)")
       ->check(CLI::Range(0, 10000));
+  gen->add_flag("--robot-camera", options->robot_camera,
+                "Only views the pick cell's UR10 can take with its eye-in-hand camera (collision-free IK against "
+                "the table and the bin); the others are listed as problems (default: a free camera)");
   return gen;
 }
 
@@ -126,6 +132,19 @@ int RunDatasetGenerate(const GenerateDatasetOptions& options, std::ostream& out,
   if (options.bin_zenith_max_deg >= 0) g.bin_dome.zenith_max = options.bin_zenith_max_deg * rad;
   if (options.labels_per_pad >= 0) g.projection.max_points_per_pad = options.labels_per_pad;
   if (options.grasps_per_part >= 0) g.grasp_projection.max_grasps = options.grasps_per_part;
+  std::shared_ptr<const pick::PickMotionPlanner> robot;
+  if (options.robot_camera) {
+    // The simulated pick cell's arm and obstacles (W = R); IK from the cell's start configuration.
+    const bullet::CellConfig cell;
+    const motion::RobotModel model = motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf"));
+    robot = std::make_shared<const pick::PickMotionPlanner>(model, diagrams::MakeCellChecker(model, cell, 0.0));
+    const motion::Vector6d seed = cell.initial_q;
+    g.camera_reachable = [robot, seed](const Eigen::Isometry3d& X_WC, std::string* why) {
+      const pick::FrameIk ik = robot->Solve("tcp_c", X_WC, seed);
+      if (!ik.ok && why) *why = "the robot cannot take this view: " + ik.reason;
+      return ik.ok;
+    };
+  }
   const perception::CameraIntrinsics d435 = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
   const double sx = options.width / 640.0, sy = options.height / 480.0;
   g.intrinsics = perception::CameraIntrinsics(options.width, options.height, d435.fx() * sx, d435.fy() * sy,
@@ -141,6 +160,7 @@ int RunDatasetGenerate(const GenerateDatasetOptions& options, std::ostream& out,
   bar.Finish();
   out << "wrote " << summary.frames_written << " frames (" << summary.frames_skipped << " already there) of "
       << summary.scenes << " new scenes to " << options.out << "\n";
+  if (options.robot_camera) out << summary.views_unreachable << " views the robot cannot take were left out\n";
   for (const auto& [key, count] : summary.suction_labels) out << "  " << key << ": " << count << " labels\n";
   if (!summary.problems.empty()) {
     out << summary.problems.size() << " problem(s):\n";

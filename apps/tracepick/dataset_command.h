@@ -48,6 +48,9 @@ struct GenerateDatasetOptions {
   double bin_zenith_max_deg{-1.0};
   int labels_per_pad{-1};         ///< best visible labels kept per pad and part in a frame; < 0 = default
   int grasps_per_part{-1};        ///< best free jaw grasps (graspO) kept per part in a frame; 0 = none, < 0 = default
+  /// Only the views the pick cell's UR10 can take with its eye-in-hand camera (collision-free
+  /// IK of tcp_c against the table and the bin); the others are reported and left out.
+  bool robot_camera{false};
 };
 
 /// Adds `generate` under the `dataset` subcommand AddDatasetCommand made (call that first):

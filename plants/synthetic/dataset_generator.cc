@@ -163,6 +163,13 @@ struct Run {
         Advance(1);
         continue;
       }
+      std::string why;
+      if (options.camera_reachable && !options.camera_reachable(views[v], &why)) {
+        summary.problems.push_back(what + " view " + std::to_string(v) + ": " + (why.empty() ? "unreachable" : why));
+        ++summary.views_unreachable;
+        Advance(1);
+        continue;
+      }
       const LabeledFrame frame = labeler.Label(views[v], options.intrinsics, id, options.noise,
                                                DeriveSeed(scene_seed, static_cast<std::uint64_t>(v)), options.projection);
       perception::WriteColorImage(frame.color, perception::DatasetPaths::Color(rec, id));

@@ -50,6 +50,11 @@ struct GeneratorOptions {
   /// grasp_projection.max_grasps == 0.
   GraspLabelParams grasp;
   GraspProjectionParams grasp_projection;
+  /// Which dome poses X_WC (W = R) a camera can take: empty = every one (a free camera, the
+  /// default); else only those it returns true for, e.g. an eye-in-hand camera the robot must
+  /// carry there (collision-free IK). A refused view writes no frame and is listed in problems
+  /// ("<part>/scene_NNN view K: <why>") and counted in GeneratorSummary::views_unreachable.
+  std::function<bool(const Eigen::Isometry3d& X_WC, std::string* why)> camera_reachable;
 
   /// Throws std::invalid_argument naming the field: empty out, scenes / views < 1, bin_scenes < 0,
   /// bin_parts < 1, invalid dome, suction or grasp params.
@@ -100,6 +105,7 @@ class SceneLabeler {
 struct GeneratorSummary {
   int frames_written{0};
   int frames_skipped{0};  ///< label file already there (resumed)
+  int views_unreachable{0};  ///< dome poses GeneratorOptions::camera_reachable refused
   int scenes{0};
   std::map<std::string, int> suction_labels;  ///< written shapes per "part/suctionL" etc. (and "part/graspO")
   std::vector<std::string> problems;         ///< per part / scene, e.g. "motor: no suctionS point"

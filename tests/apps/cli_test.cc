@@ -173,6 +173,24 @@ TEST_F(CliTest, DatasetToyWritesTheThesisLayoutDeterministically) {
   EXPECT_EQ(Tracepick({"dataset", "toy"}).exit_code, 2);  // --out is required
 }
 
+// --robot-camera: views the cell's UR10 cannot take with its camera (far and low, 1 m out at
+// 60-80 deg from the vertical) are reported and left out; the free camera takes them all.
+TEST_F(CliTest, DatasetGenerateWithTheRobotCameraLeavesOutViewsItCannotTake) {
+  const std::vector<std::string> args = {"dataset", "generate", "--scenes", "1", "--views", "2", "--dome-radius", "1.0",
+                                         "--zenith-min", "60", "--zenith-max", "80"};
+  std::vector<std::string> robot = args, free = args;
+  robot.insert(robot.end(), {"--out", (dir_ / "robot").string(), "--robot-camera"});
+  free.insert(free.end(), {"--out", (dir_ / "free").string()});
+  const Outcome with_robot = Tracepick(robot);
+  ASSERT_EQ(with_robot.exit_code, 0) << with_robot.err;
+  EXPECT_NE(with_robot.out.find("the robot cannot take this view: "), std::string::npos) << with_robot.out;
+  EXPECT_EQ(with_robot.out.find("0 views the robot cannot take"), std::string::npos) << with_robot.out;
+  const Outcome free_camera = Tracepick(free);
+  ASSERT_EQ(free_camera.exit_code, 0) << free_camera.err;
+  EXPECT_NE(free_camera.out.find("wrote 10 frames"), std::string::npos) << free_camera.out;
+  EXPECT_EQ(with_robot.out.find("wrote 10 frames"), std::string::npos) << with_robot.out;
+}
+
 TEST_F(CliTest, CalibrateTracepenRecoversAKnownTransform) {
   // Points in the tracker frame P and the same points in R = X_RP * p, X_RP a 30 deg yaw + offset.
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);

@@ -106,6 +106,44 @@ TEST(DatasetGeneratorTest, WritesALoadableDeterministicResumableDataset) {
   fs::remove_all(b);
 }
 
+// A camera that cannot take every dome pose (an eye-in-hand camera the robot must carry there):
+// the refused views are reported and written nowhere, the others as before.
+TEST(DatasetGeneratorTest, ViewsTheCameraCannotTakeAreReportedAndLeftOut) {
+  const parts::PartCatalogue catalogue = TestCatalogue();
+  const std::string dir = TempDir("reach");
+  GeneratorOptions options = SmallOptions(dir);
+  options.parts = {"baseplate"};
+  options.views = 4;
+  std::vector<Eigen::Vector3d> asked;
+  options.camera_reachable = [&asked](const Eigen::Isometry3d& X_WC, std::string* why) {
+    asked.push_back(X_WC.translation());
+    if (asked.size() % 2 == 0) return true;
+    *why = "out of reach";
+    return false;
+  };
+  const GeneratorSummary summary = GenerateDataset(catalogue, options);
+  ASSERT_EQ(asked.size(), 4u);  // every dome pose was asked about, in order
+  EXPECT_EQ(summary.views_unreachable, 2);
+  EXPECT_EQ(summary.frames_written, 2);
+  const std::string rec = (fs::path(dir) / "baseplate" / "scene_000").string();
+  for (int v = 0; v < 4; ++v) {
+    EXPECT_EQ(fs::exists(perception::DatasetPaths::Label(rec, "000" + std::to_string(v))), v % 2 == 1) << v;
+  }
+  int reported = 0;
+  for (const std::string& p : summary.problems) reported += p == "baseplate/scene_000 view 0: out of reach" ||
+                                                            p == "baseplate/scene_000 view 2: out of reach";
+  EXPECT_EQ(reported, 2);
+  // Without the filter the same seed writes the same reachable frames, and the other two.
+  GeneratorOptions free_camera = SmallOptions(TempDir("free"));
+  free_camera.parts = {"baseplate"};
+  free_camera.views = 4;
+  EXPECT_EQ(GenerateDataset(catalogue, free_camera).frames_written, 4);
+  const std::string free_rec = (fs::path(free_camera.out) / "baseplate" / "scene_000").string();
+  EXPECT_EQ(Slurp(perception::DatasetPaths::Label(rec, "0001")), Slurp(perception::DatasetPaths::Label(free_rec, "0001")));
+  fs::remove_all(dir);
+  fs::remove_all(free_camera.out);
+}
+
 TEST(DatasetGeneratorTest, BinScenesAreLabelledOnTheirParts) {
   const std::string dir = TempDir("bin");
   GeneratorOptions o = SmallOptions(dir);

@@ -26,8 +26,12 @@ using bullet::CellWorld;
 
 // The jaw's tcp (its fingertips) 5 mm below the pair's midpoint (not below the table top + 2 mm),
 // the fingers closing along the pair's axis, lowered onto it from 10 cm above with the jaw open,
-// closed with 10 N, then lifted 0.15 m. Returns the part's rise.
-double JawLift(CellWorld* world, const GraspPair& pair, const Eigen::Isometry3d& X_WP) {
+// closed with 10 N, then lifted 0.10 m. Of the two half-turns, the one whose vacuum pad (beside
+// the fingers, its lip 10 mm below their tips; the labels model the fingers only) is farther
+// from the part, as the grasp planner chooses. Whether the jaw still holds the part at the top,
+// risen at least 8 of the 10 cm (a part held off its centre swings down a little as it tilts in
+// the fingers).
+bool JawLifts(CellWorld* world, const GraspPair& pair, const Eigen::Isometry3d& X_WP) {
   const double z0 = world->CalcPartPose(0).translation().z();
   const Eigen::Vector3d mid = X_WP * (0.5 * (pair.p1_P + pair.p2_P));
   Eigen::Vector3d closing = X_WP.linear() * pair.axis();
@@ -40,6 +44,13 @@ double JawLift(CellWorld* world, const GraspPair& pair, const Eigen::Isometry3d&
   X_WT.linear().col(0) = closing.cross(z);
   X_WT.translation() = mid;
   X_WT.translation().z() = std::max(mid.z() - 0.005, 0.002);
+  const Eigen::Isometry3d X_TS = world->robot_model().CalcFixedPose("tool0", "tcp").inverse() *
+                                 world->robot_model().CalcFixedPose("tool0", "tcp_s");
+  const auto pad_distance = [&](const Eigen::Isometry3d& X) {
+    return ((X * X_TS).translation() - X_WP.translation()).head<2>().norm();
+  };
+  const Eigen::Isometry3d X_turned = X_WT * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+  if (pad_distance(X_turned) > pad_distance(X_WT)) X_WT = X_turned;
   Eigen::Isometry3d X_above = X_WT;
   X_above.translation().z() += 0.10;
   plants::GripperCommand open;
@@ -58,7 +69,10 @@ double JawLift(CellWorld* world, const GraspPair& pair, const Eigen::Isometry3d&
   world->SetGripperCommand(close);
   bullet::testing::Wait(world, 0.6);
   bullet::testing::MoveTo(world, bullet::testing::SolveIk(*world, "tcp", X_above), 1.0, 0.3);
-  return world->CalcPartPose(0).translation().z() - z0;
+  const double rise = world->CalcPartPose(0).translation().z() - z0;
+  std::cout << "  pair " << pair.width() * 1000 << " mm wide: rise " << rise * 1000 << " mm, jaw "
+            << (world->gripper_state().object_detected ? "holds it" : "empty") << "\n";
+  return rise > 0.08 && world->gripper_state().object_detected;
 }
 
 // The pairs a view from 0.45 m straight above the part labels (ProjectGraspLabels through the
@@ -114,12 +128,11 @@ std::optional<Settled> SettleWithLabels(const parts::PartType& type, const PartG
 }
 
 // >= 95 % of a spread sample of the jaw labels a top view writes grip and lift the part: the
-// motor as it rests upright (across its body, its flange, its shaft). Not asserted: the housing
-// lying on a side (the first seed whose top view labels 3 pairs), where 3 of 6 labelled pairs
-// lifted when this test was written (models/fcn/README.md, caveats).
+// motor as it rests upright (across its body, its flange, its shaft), the housing lying on a side
+// (upright, its top closes the cavity and no pair can be reached from above).
 TEST(GraspPhysicsTest, LabelledPairsLiftThePart) {
   const parts::PartCatalogue catalogue = parts::PartCatalogue::LoadDefault();
-  for (const auto& [name, random] : {std::pair{"motor", false}}) {
+  for (const auto& [name, random] : {std::pair{"motor", false}, std::pair{"housing", true}}) {
     SCOPED_TRACE(name);
     const parts::PartType& type = catalogue.Get(name);
     const PartGraspLabels labels = ComputeGraspLabels(type);
@@ -132,9 +145,7 @@ TEST(GraspPhysicsTest, LabelledPairsLiftThePart) {
     int lifted = 0;
     for (const GraspPair& g : sample) {
       world.SetState(rest);
-      const double rise = JawLift(&world, g, X_WP);
-      lifted += rise > 0.09;  // lifted the 0.10 m back up with the jaw
-      std::cout << name << ": pair " << g.width() * 1000 << " mm wide, rise " << rise * 1000 << " mm\n";
+      lifted += JawLifts(&world, g, X_WP);
     }
     std::cout << name << ": " << lifted << " of " << sample.size() << " labelled pairs lifted\n";
     EXPECT_GE(lifted, std::ceil(0.95 * sample.size())) << lifted << " of " << sample.size() << " labels lifted";
@@ -162,7 +173,7 @@ TEST(GraspPhysicsTest, PairsTheTopViewDoesNotLabelDoNotLiftTheUprightHousing) {
   int failed = 0;
   for (const GraspPair& g : sample) {
     world.SetState(rest);
-    failed += JawLift(&world, g, X_WP) < 0.01;
+    failed += !JawLifts(&world, g, X_WP);
   }
   EXPECT_GE(failed, static_cast<int>(sample.size()) - 1) << failed << " of " << sample.size() << " failed";
 }

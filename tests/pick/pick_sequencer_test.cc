@@ -137,6 +137,20 @@ Eigen::Vector3d RequestedCameraPosition(Rig* rig) {
 // The touched point of DriveThroughTheCapture.
 const Eigen::Vector3d kTouchedPoint(0.7, 0.05, 0.1);
 
+// From the move to a view: its motion, the settle and a capture that takes `plans`; returns
+// where the view motion put the camera.
+Eigen::Vector3d DriveThroughTheView(Rig* rig, double* t, const GraspPlans& plans) {
+  EXPECT_EQ(rig->outcome().phase, PickPhase::kMoveToView) << rig->outcome().message;
+  rig->StepAt(*t += 0.002);  // requests the view motion
+  const Eigen::Vector3d p_C = RequestedCameraPosition(rig);
+  FinishMotion(rig);
+  rig->StepAt(*t += 0.002);  // -> settle
+  rig->h.Fix("grasp_plans", plans);
+  rig->StepAt(*t += 1.0);    // -> capture
+  rig->StepAt(*t += 0.002);  // the plans are taken
+  return p_C;
+}
+
 // Drives the rig through touch, view and settle to a capture that takes `plans`; returns where
 // the view motion put the camera.
 Eigen::Vector3d DriveThroughTheCapture(Rig* rig, double* t, const GraspPlans& plans) {
@@ -150,14 +164,7 @@ Eigen::Vector3d DriveThroughTheCapture(Rig* rig, double* t, const GraspPlans& pl
   roi.in_view = true;
   rig->h.Fix("pen_roi", roi);
   rig->StepAt(*t += 0.002);  // -> move to view
-  rig->StepAt(*t += 0.002);  // requests the view motion
-  const Eigen::Vector3d p_C = RequestedCameraPosition(rig);
-  FinishMotion(rig);
-  rig->StepAt(*t += 0.002);  // -> settle
-  rig->h.Fix("grasp_plans", plans);
-  rig->StepAt(*t += 1.0);    // -> capture
-  rig->StepAt(*t += 0.002);  // the plans are taken
-  return p_C;
+  return DriveThroughTheView(rig, t, plans);
 }
 
 // A suction (or jaw) plan whose pre-grasp pose is home and whose approach moves joint 1 by
@@ -488,20 +495,6 @@ GraspPlans NothingExecutable(const std::string& why) {
   return plans;
 }
 
-// From a capture that moved the camera on to the close look: its view motion, settle and capture,
-// which takes `plans`; returns where the view motion put the camera.
-Eigen::Vector3d DriveThroughTheCloseLook(Rig* rig, double* t, const GraspPlans& plans) {
-  EXPECT_EQ(rig->outcome().phase, PickPhase::kMoveToView) << rig->outcome().message;
-  rig->StepAt(*t += 0.002);  // requests the view motion
-  const Eigen::Vector3d p_C = RequestedCameraPosition(rig);
-  FinishMotion(rig);
-  rig->StepAt(*t += 0.002);  // -> settle
-  rig->h.Fix("grasp_plans", plans);
-  rig->StepAt(*t += 1.0);    // -> capture
-  rig->StepAt(*t += 0.002);  // the plans are taken
-  return p_C;
-}
-
 TEST(PickSequencerTest, WhereNothingIsExecutableTheCameraLooksAgainFromCloserOnce) {
   PickSequencerConfig config = Config();
   {  // Off (the sequencer's default): the first look's failure ends the cycle.
@@ -520,7 +513,7 @@ TEST(PickSequencerTest, WhereNothingIsExecutableTheCameraLooksAgainFromCloserOnc
     const Eigen::Vector3d first = DriveThroughTheCapture(&rig, &t, NothingExecutable("the pad fits nowhere"));
     EXPECT_LT((first - kTouchedPoint - Eigen::Vector3d(0, 0, config.view_height)).norm(), 1e-6);
     ASSERT_FALSE(rig.outcome().done) << rig.outcome().message;
-    const Eigen::Vector3d close = DriveThroughTheCloseLook(
+    const Eigen::Vector3d close = DriveThroughTheView(
         &rig, &t, second_look_finds_a_plan ? OnePlan() : NothingExecutable("the rim runs off an edge"));
     EXPECT_LT((close - kTouchedPoint - Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-6);
     EXPECT_EQ(rig.outcome().captures, 2);
@@ -557,7 +550,7 @@ TEST(PickSequencerTest, AfterEveryPlanFailedItsGripTheCameraLooksAgainFromCloser
       continue;
     }
     ASSERT_FALSE(rig.outcome().done) << rig.outcome().message;
-    const Eigen::Vector3d close = DriveThroughTheCloseLook(&rig, &t, NothingExecutable("nothing seen"));
+    const Eigen::Vector3d close = DriveThroughTheView(&rig, &t, NothingExecutable("nothing seen"));
     EXPECT_LT((close - kTouchedPoint - Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-6);
     ASSERT_TRUE(rig.outcome().done);
     EXPECT_EQ(rig.outcome().cause, PickCause::kNoSeal);  // what went wrong first

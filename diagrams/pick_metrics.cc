@@ -527,6 +527,13 @@ std::string SummaryToJson(const PickSummary& s) {
   Json per_gripper = Json::object();
   for (const auto& [name, stats] : s.per_gripper) per_gripper[name] = RateJson(stats);
   j["per_gripper"] = std::move(per_gripper);
+  if (s.scenario) {
+    j["scenario"] = Json{{"touch_ahead", s.scenario->touch_ahead},
+                         {"view_height_m", Finite(s.scenario->view_height_m, "summary scenario.view_height_m")},
+                         {"close_view_height_m",
+                          Finite(s.scenario->close_view_height_m, "summary scenario.close_view_height_m")},
+                         {"config", s.scenario->config}};
+  }
   return Dump(j, 2);
 }
 
@@ -561,6 +568,17 @@ PickSummary SummaryFromJson(const std::string& text) {
   s.failures = CountMap(j, "failures", what);
   s.grippers = CountMap(j, "grippers", what);
   s.per_gripper = RateMap(j, "per_gripper", what);
+  if (j.contains("scenario")) {
+    const Json& scenario = j["scenario"];
+    const std::string where = what + " scenario";
+    if (!scenario.is_object()) WrongType(what, "scenario", "an object", scenario);
+    PickScenario sc;
+    sc.touch_ahead = GetBool(scenario, "touch_ahead", where);
+    sc.view_height_m = GetDouble(scenario, "view_height_m", where);
+    sc.close_view_height_m = GetDouble(scenario, "close_view_height_m", where);
+    sc.config = GetString(scenario, "config", where);
+    s.scenario = sc;
+  }
   return s;
 }
 

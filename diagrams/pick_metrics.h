@@ -103,6 +103,16 @@ struct RateStats {
 };
 
 /// The manufacturing metrics of one run (thesis ch. 5; Dex-Net's MPPH): what summary.json holds.
+/// What defines a run's cycle, so a summary can be read without its config: whether the next
+/// touch overlapped the transfer (touch-ahead: a cycle ends when its part is out of the bin) and
+/// the camera heights.
+struct PickScenario {
+  bool touch_ahead{false};
+  double view_height_m{0.0};
+  double close_view_height_m{0.0};  ///< 0: no close look
+  std::string config;               ///< the --config file, "" for the built-in default
+};
+
 struct PickSummary {
   std::string policy;
   std::uint64_t seed{0};  ///< the run's base seed (--seed)
@@ -127,6 +137,7 @@ struct PickSummary {
   std::map<std::string, std::int64_t> failures;  ///< cause -> count, successes excluded
   std::map<std::string, std::int64_t> grippers;  ///< gripper -> trials that used it ("none" too)
   std::map<std::string, RateStats> per_gripper;  ///< gripper -> stats
+  std::optional<PickScenario> scenario;          ///< set by `tracepick simulate`
 };
 
 /// Successes out of trials as a Wilson score interval at normal quantile z (95 %: 1.96).
@@ -141,11 +152,13 @@ PickSummary Summarize(const std::vector<PickTrialRecord>& records, const std::st
 
 /// summary.json: pretty-printed (2-space indent), keys in a fixed order. The CI is written as
 /// `success_rate_ci95: [lo, hi]`, mttr_s as null when there was no failure, per_part / per_gripper
-/// as objects name -> {trials, successes, success_rate}.
+/// as objects name -> {trials, successes, success_rate}, and `scenario` (when set) as
+/// {touch_ahead, view_height_m, close_view_height_m, config}.
 std::string SummaryToJson(const PickSummary& summary);
 
 /// The inverse of SummaryToJson (the multi-policy report reads other runs' summaries). Throws
-/// std::runtime_error naming the key for a missing key or a value of the wrong type.
+/// std::runtime_error naming the key for a missing key or a value of the wrong type (`scenario`
+/// may be missing: summaries written before it).
 PickSummary SummaryFromJson(const std::string& json);
 
 }  // namespace tracepick::diagrams

@@ -140,6 +140,8 @@ PolicyRun RunPolicy(const diagrams::PickSimulationConfig& config, const parts::P
   std::sort(run.records.begin(), run.records.end(),
             [](const auto& a, const auto& b) { return a.trial < b.trial; });
   run.summary = diagrams::Summarize(run.records, run.policy, options.seed, TracepickVersion());
+  run.summary.scenario = diagrams::PickScenario{config.sequencer.touch_ahead, config.sequencer.view_height,
+                                                config.sequencer.close_view_height, options.config};
   WriteTextFile(dir / "summary.json", diagrams::SummaryToJson(run.summary) + "\n");
   run.diagram_svg = DiagramSvg(simulation, dir);
   out << run.policy << ": " << run.summary.successes << "/" << run.summary.trials << " picks ("

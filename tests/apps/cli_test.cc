@@ -308,6 +308,9 @@ TEST_F(SimulateCliTest, WritesTheContractFilesResumesAndReplays) {
                           "per_part", "failures", "grippers", "version"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
+  EXPECT_EQ(summary["scenario"]["touch_ahead"], true);  // the simulation's default cycle
+  EXPECT_DOUBLE_EQ(summary["scenario"]["close_view_height_m"].get<double>(), 0.32);
+  EXPECT_EQ(summary["scenario"]["config"], TinyConfig().string());
   const std::string html = ReadWholeFile(fs::path(out) / "report.html");
   EXPECT_NE(html.find("<html"), std::string::npos);
   EXPECT_NE(run.err.find("success"), std::string::npos) << run.err;  // the progress line

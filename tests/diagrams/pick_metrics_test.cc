@@ -296,6 +296,27 @@ TEST(PickMetricsTest, SummaryJsonHasTheContractKeysAndRoundTrips) {
   TRACEPICK_EXPECT_THROWS_MESSAGE(SummaryFromJson(broken.dump()), std::runtime_error, "success_rate_ci95");
 }
 
+TEST(PickMetricsTest, TheSummarySaysWhatTheCycleWasAndOlderSummariesStillRead) {
+  PickSummary s = Summarize(TenTrials(), "fcn", 3, "1.2.3");
+  const std::string without = SummaryToJson(s);
+  EXPECT_FALSE(nlohmann::json::parse(without).contains("scenario"));
+  EXPECT_FALSE(SummaryFromJson(without).scenario.has_value());  // a summary from before the field
+  s.scenario = PickScenario{true, 0.45, 0.32, "my.yaml"};
+  const std::string text = SummaryToJson(s);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j.at("scenario").at("touch_ahead"), true);
+  EXPECT_DOUBLE_EQ(j.at("scenario").at("close_view_height_m").get<double>(), 0.32);
+  EXPECT_EQ(j.at("scenario").at("config"), "my.yaml");
+  const PickSummary back = SummaryFromJson(text);
+  ASSERT_TRUE(back.scenario.has_value());
+  EXPECT_TRUE(back.scenario->touch_ahead);
+  EXPECT_DOUBLE_EQ(back.scenario->view_height_m, 0.45);
+  EXPECT_EQ(SummaryToJson(back), text);
+  auto broken = nlohmann::ordered_json::parse(text);
+  broken["scenario"]["touch_ahead"] = "yes";
+  TRACEPICK_EXPECT_THROWS_MESSAGE(SummaryFromJson(broken.dump()), std::runtime_error, "touch_ahead");
+}
+
 // ------------------------------------------------------------------------------------ TrialLog
 
 class PickMetricsTrialLogTest : public ::testing::Test {

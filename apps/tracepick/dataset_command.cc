@@ -1,6 +1,7 @@
 #include "tracepick/apps/tracepick/dataset_command.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -132,12 +133,12 @@ int RunDatasetGenerate(const GenerateDatasetOptions& options, std::ostream& out,
   if (options.bin_zenith_max_deg >= 0) g.bin_dome.zenith_max = options.bin_zenith_max_deg * rad;
   if (options.labels_per_pad >= 0) g.projection.max_points_per_pad = options.labels_per_pad;
   if (options.grasps_per_part >= 0) g.grasp_projection.max_grasps = options.grasps_per_part;
-  std::shared_ptr<const pick::PickMotionPlanner> robot;
   if (options.robot_camera) {
     // The simulated pick cell's arm and obstacles (W = R); IK from the cell's start configuration.
     const bullet::CellConfig cell;
     const motion::RobotModel model = motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf"));
-    robot = std::make_shared<const pick::PickMotionPlanner>(model, diagrams::MakeCellChecker(model, cell, 0.0));
+    const auto robot =
+        std::make_shared<const pick::PickMotionPlanner>(model, diagrams::MakeCellChecker(model, cell, 0.0));
     const motion::Vector6d seed = cell.initial_q;
     g.camera_reachable = [robot, seed](const Eigen::Isometry3d& X_WC, std::string* why) {
       const pick::FrameIk ik = robot->Solve("tcp_c", X_WC, seed);

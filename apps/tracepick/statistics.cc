@@ -35,12 +35,11 @@ double McNemarExactP(std::int64_t b, std::int64_t c) {
   if (n == 0) return 1.0;
   const std::int64_t k_max = std::min(b, c);
   // P(X <= k_max) by summing binomial terms in log space (n may be many thousands).
-  const double log_half_n = static_cast<double>(n) * std::log(0.5);
+  const double log_n_factorial_half_n = std::lgamma(static_cast<double>(n) + 1.0) + static_cast<double>(n) * std::log(0.5);
   double tail = 0.0;
   for (std::int64_t k = 0; k <= k_max; ++k) {
-    const double log_choose = std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(k) + 1.0) -
-                              std::lgamma(static_cast<double>(n - k) + 1.0);
-    tail += std::exp(log_choose + log_half_n);
+    tail += std::exp(log_n_factorial_half_n - std::lgamma(static_cast<double>(k) + 1.0) -
+                     std::lgamma(static_cast<double>(n - k) + 1.0));
   }
   return std::min(1.0, 2.0 * tail);
 }

@@ -3,6 +3,7 @@ target_sources(tracepick PRIVATE
   camera_projection.cc
   color_image.cc
   depth_image.cc
+  face_clearance.cc
   image_io.cc
   label_image.cc
   surface_region.cc)

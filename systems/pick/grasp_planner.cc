@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "tracepick/perception/camera_projection.h"
+#include "tracepick/perception/face_clearance.h"
 
 namespace tracepick::pick {
 namespace {
@@ -94,6 +95,10 @@ void GraspPlannerConfig::Validate() const {
   if (pad_search_directions < 1) {
     throw std::invalid_argument("GraspPlannerConfig: pad_search_directions must be >= 1, got " +
                                 std::to_string(pad_search_directions));
+  }
+  if (pad_clearance_tries < 0) {
+    throw std::invalid_argument("GraspPlannerConfig: pad_clearance_tries must be >= 0, got " +
+                                std::to_string(pad_clearance_tries));
   }
   RequireNonNegative("small_pad_room_radius", small_pad_room_radius);
   if (!(pad_weight_medium > 0.0 && pad_weight_medium <= 1.0 && pad_weight_small > 0.0 && pad_weight_small <= 1.0)) {
@@ -345,80 +350,121 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
                        ? frame.depth.MedianDepth(static_cast<int>(std::lround(c.u)), static_cast<int>(std::lround(c.v)), 3)
                        : 0.0f;
   const double px_per_m = d0 > 0.0f ? frame.intrinsics.fx() / d0 : 0.0;
+  // The rings around the candidate's pixel, nearest first.
+  std::vector<Eigen::Vector2d> rings;
+  for (double ring = config_.pad_search_step; px_per_m > 0.0 && ring <= config_.pad_search_radius + 1e-9;
+       ring += config_.pad_search_step) {
+    for (int k = 0; k < config_.pad_search_directions; ++k) {
+      const double a = 2.0 * M_PI * k / config_.pad_search_directions;
+      rings.emplace_back(c.u + ring * px_per_m * std::cos(a), c.v + ring * px_per_m * std::sin(a));
+    }
+  }
   std::string reasons;
-  for (const plants::PadSize pad : pads) {
-    const double r = 0.5 * plants::PadDiameter(pad);
-    const std::string name = std::string("pad ") + plants::PadName(pad);
-    if (M_PI * r * r * config_.pad_pressure_difference < config_.min_pad_holding_force) {
-      reasons += name + ": too weak for the heaviest part; ";
-      continue;
-    }
-    GraspPoseSolverConfig pose = config_.pose;
-    pose.tool = GraspTool::kSuction;
-    pose.radius_unit = RadiusUnit::kMetres;
-    pose.neighbourhood_radius = r;
-    pose.pre_grasp_offset = config_.pre_grasp_distance;
-    const GraspPoseSolver solver(pose);
-    // Where the pad fits: the candidate's pixel, or else the nearest of a few rings around it (a
-    // network's peak a few millimetres from an edge or a bore is still the right face).
-    std::string first_why;
-    const auto fits = [&](double u, double v) -> std::optional<PadFit> {
-      std::string failed;
-      const GraspPoseResult solved = solver.Solve(u, v, frame.depth, frame.intrinsics, frame.X_RC);
-      if (!solved.ok()) {
-        failed = solved.reason();
-      } else if (solved.p_RT.z() < config_.floor_z + config_.floor_clearance) {
-        // Not a fit on a part: a wide pad searched around a small face (a motor standing on end)
-        // finds the floor beside it, and the smaller pads must still be tried on the face.
-        failed = "fits only on the bin floor";
-      } else {
-        const double share = solved.num_valid > 0 ? static_cast<double>(solved.num_inliers) / solved.num_valid : 0.0;
-        const int misses = CountRimMisses(solved, r + config_.rim_margin, frame);
-        if (config_.pad == PadPolicy::kAuto &&
-            (solved.plane_rms > config_.pad_flatness_rms || share < config_.pad_min_inlier_share)) {
-          failed = "not flat (plane RMS " + Mm(solved.plane_rms) + ", " + std::to_string(static_cast<int>(100 * share)) +
-                   " % inliers)";
-        } else if (misses > config_.rim_max_misses) {
-          failed = std::to_string(misses) + " of " + std::to_string(config_.rim_samples) + " rim points off the surface";
+  // First every pad at the candidate and on the rings around it; only where none fits there, the
+  // clearance search (below), so a pad that fitted before keeps its place.
+  const bool clearance_search = !rings.empty() && config_.pad_clearance_tries > 0;
+  for (const bool by_clearance : {false, true}) {
+    if (by_clearance && !clearance_search) break;
+    for (const plants::PadSize pad : pads) {
+      const double r = 0.5 * plants::PadDiameter(pad);
+      const std::string name = std::string("pad ") + plants::PadName(pad);
+      if (M_PI * r * r * config_.pad_pressure_difference < config_.min_pad_holding_force) {
+        if (!by_clearance) reasons += name + ": too weak for the heaviest part; ";
+        continue;
+      }
+      GraspPoseSolverConfig pose = config_.pose;
+      pose.tool = GraspTool::kSuction;
+      pose.radius_unit = RadiusUnit::kMetres;
+      pose.neighbourhood_radius = r;
+      pose.pre_grasp_offset = config_.pre_grasp_distance;
+      const GraspPoseSolver solver(pose);
+      // Where the pad fits: the candidate's pixel, or else the nearest of a few rings around it (a
+      // network's peak a few millimetres from an edge or a bore is still the right face).
+      std::string first_why;
+      const auto fits = [&](double u, double v) -> std::optional<PadFit> {
+        std::string failed;
+        const GraspPoseResult solved = solver.Solve(u, v, frame.depth, frame.intrinsics, frame.X_RC);
+        if (!solved.ok()) {
+          failed = solved.reason();
+        } else if (solved.p_RT.z() < config_.floor_z + config_.floor_clearance) {
+          // Not a fit on a part: a wide pad searched around a small face (a motor standing on end)
+          // finds the floor beside it, and the smaller pads must still be tried on the face.
+          failed = "fits only on the bin floor";
         } else {
-          return PadFit{pad, u, v, solved};
+          const double share = solved.num_valid > 0 ? static_cast<double>(solved.num_inliers) / solved.num_valid : 0.0;
+          const int misses = CountRimMisses(solved, r + config_.rim_margin, frame);
+          if (config_.pad == PadPolicy::kAuto &&
+              (solved.plane_rms > config_.pad_flatness_rms || share < config_.pad_min_inlier_share)) {
+            failed = "not flat (plane RMS " + Mm(solved.plane_rms) + ", " + std::to_string(static_cast<int>(100 * share)) +
+                     " % inliers)";
+          } else if (misses > config_.rim_max_misses) {
+            failed = std::to_string(misses) + " of " + std::to_string(config_.rim_samples) + " rim points off the surface";
+          } else {
+            return PadFit{pad, u, v, solved};
+          }
+        }
+        if (first_why.empty()) first_why = failed;
+        return std::nullopt;
+      };
+      // A pad as wide as the room circle takes the first fit; a smaller one the fit whose room
+      // circle misses the surface least, stopping at one that misses nowhere.
+      const bool wants_room = r + 1e-9 < config_.small_pad_room_radius;
+      std::optional<PadFit> best;
+      int best_misses = 0;
+      const auto consider = [&](double u, double v) {  // true: stop searching
+        std::optional<PadFit> fit = fits(u, v);
+        if (!fit) return false;
+        if (!wants_room) {
+          best = std::move(fit);
+          return true;
+        }
+        const int misses = CountRimMisses(fit->solved, config_.small_pad_room_radius + config_.rim_margin, frame);
+        // Farther positions must miss clearly less: a point or two is pixel rounding, not room.
+        if (!best || misses < best_misses - 2) {
+          best = std::move(fit);
+          best_misses = misses;
+        }
+        return best_misses == 0;
+      };
+      bool done = false;
+      if (!by_clearance) done = consider(c.u, c.v);
+      if (!by_clearance) {
+        for (std::size_t i = 0; i < rings.size() && !done; ++i) done = consider(rings[i].x(), rings[i].y());
+      }
+      if (by_clearance) {
+        // No pad on the rings: where does the pad's circle fit at all? The faces under the
+        // candidate and the ring points, each once, give the pixels with room for the pad's own
+        // circle; the roomiest few get the full check (plane, flatness, rim + margin) as any other
+        // position. Room for the rim margin too would be stricter than that check, which lets a
+        // couple of rim points miss: a 10 mm pad on a motor flange would never qualify.
+        const double need = r;
+        // Each seed's face in a window that covers the whole search disc around the candidate.
+        const int window = static_cast<int>(std::ceil((2.0 * config_.pad_search_radius + need) * px_per_m));
+        std::vector<Eigen::Vector2d> seeds{{c.u, c.v}};
+        seeds.insert(seeds.end(), rings.begin(), rings.end());
+        std::vector<perception::FaceClearance> faces;
+        for (const Eigen::Vector2d& seed : seeds) {
+          const int su = static_cast<int>(std::lround(seed.x())), sv = static_cast<int>(std::lround(seed.y()));
+          if (!frame.depth.IsValid(su, sv)) continue;
+          if (std::any_of(faces.begin(), faces.end(), [&](const auto& f) { return f.Contains(su, sv); })) continue;
+          faces.emplace_back(frame.depth, frame.intrinsics, su, sv, window, config_.surface_region);
+        }
+        for (const perception::FaceClearance& face : faces) {
+          std::vector<Eigen::Vector2d> tried;
+          for (const Eigen::Vector2i& centre : face.CentresFor(need, Eigen::Vector2d(c.u, c.v), config_.pad_search_radius * px_per_m)) {
+            if (done || static_cast<int>(tried.size()) >= config_.pad_clearance_tries) break;
+            const Eigen::Vector2d p = centre.cast<double>();
+            // Positions a millimetre apart: neighbouring pixels would fail alike.
+            const auto near = [&](const Eigen::Vector2d& t) { return (t - p).norm() < 1e-3 * px_per_m; };
+            if (std::any_of(tried.begin(), tried.end(), near)) continue;
+            tried.push_back(p);
+            done = consider(p.x(), p.y());
+          }
         }
       }
-      if (first_why.empty()) first_why = failed;
-      return std::nullopt;
-    };
-    // A pad as wide as the room circle takes the first fit; a smaller one the fit whose room
-    // circle misses the surface least, stopping at one that misses nowhere.
-    const bool wants_room = r + 1e-9 < config_.small_pad_room_radius;
-    std::optional<PadFit> best;
-    int best_misses = 0;
-    const auto consider = [&](double u, double v) {  // true: stop searching
-      std::optional<PadFit> fit = fits(u, v);
-      if (!fit) return false;
-      if (!wants_room) {
-        best = std::move(fit);
-        return true;
-      }
-      const int misses = CountRimMisses(fit->solved, config_.small_pad_room_radius + config_.rim_margin, frame);
-      // Farther positions must miss clearly less: a point or two is pixel rounding, not room.
-      if (!best || misses < best_misses - 2) {
-        best = std::move(fit);
-        best_misses = misses;
-      }
-      return best_misses == 0;
-    };
-    bool done = consider(c.u, c.v);
-    if (!done && px_per_m > 0.0 && config_.pad_search_radius > 0.0) {
-      for (double ring = config_.pad_search_step; !done && ring <= config_.pad_search_radius + 1e-9;
-           ring += config_.pad_search_step) {
-        for (int k = 0; k < config_.pad_search_directions && !done; ++k) {
-          const double a = 2.0 * M_PI * k / config_.pad_search_directions;
-          done = consider(c.u + ring * px_per_m * std::cos(a), c.v + ring * px_per_m * std::sin(a));
-        }
-      }
+      if (best) return best;
+      if (!by_clearance) reasons += name + ": " + first_why + "; ";
     }
-    if (best) return best;
-    reasons += name + ": " + first_why + "; ";
   }
   *why = reasons.empty() ? "no pad fits" : reasons.substr(0, reasons.size() - 2);
   return std::nullopt;

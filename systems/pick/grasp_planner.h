@@ -100,6 +100,11 @@ struct GraspPlannerConfig {
   double pad_search_radius{0.012};
   double pad_search_step{0.004};
   int pad_search_directions{8};
+  /// Where neither the pixel nor the rings fit, the pad is tried at up to this many positions
+  /// (a millimetre apart) where its circle fits on a face the search disc touches, the roomiest
+  /// first (perception::FaceClearance): a small face's windows are narrower than the rings' step.
+  /// 0 = off.
+  int pad_clearance_tries{4};
   /// Room a small pad wants around it (m): a pad narrower than this is placed, among the
   /// positions it fits within pad_search_radius, where this circle (+ rim_margin) has the fewest
   /// points off the surface (a farther one only when it misses at least 3 of rim_samples fewer):

@@ -2,6 +2,7 @@
 tracepick_add_test(camera_intrinsics_test camera_intrinsics_test.cc)
 tracepick_add_test(depth_image_test depth_image_test.cc)
 tracepick_add_test(surface_region_test surface_region_test.cc)
+tracepick_add_test(face_clearance_test face_clearance_test.cc)
 tracepick_add_test(camera_projection_test camera_projection_test.cc)
 tracepick_add_test(image_types_test image_types_test.cc)
 # Dataset side of the FCN (issue #5): image files, labels, LabelMe, dataset, augmentation, metrics.

@@ -131,8 +131,8 @@ plants::CameraFrame PocketFrame() {
 }
 
 // A motor standing on end on the floor (z = 0) at (0.6, 0.3): a 28 x 28 mm flange 39 mm up,
-// its shaft (2.5 mm radius) 6 mm above that.
-plants::CameraFrame StandingMotorFrame() {
+// turned `yaw` about the vertical, its shaft (2.5 mm radius) 6 mm above that.
+plants::CameraFrame StandingMotorFrame(double yaw = 0.0) {
   plants::CameraFrame frame;
   frame.intrinsics = perception::CameraIntrinsics::RealSenseD435iDepth640x480();
   frame.X_RC = LookingDown(Eigen::Vector3d(0.6, 0.3, 0.039 + 0.45));
@@ -144,7 +144,10 @@ plants::CameraFrame StandingMotorFrame() {
       double s = -o.z() / ray.z();  // the floor
       for (const auto& [z, inside] : {std::pair<double, std::function<bool(double, double)>>{
                                           0.045, [](double x, double y) { return std::hypot(x, y) < 0.0025; }},
-                                      {0.039, [](double x, double y) { return std::max(std::abs(x), std::abs(y)) < 0.014; }}}) {
+                                      {0.039, [yaw](double x, double y) {
+                                         const double c = std::cos(yaw), s = std::sin(yaw);
+                                         return std::max(std::abs(c * x + s * y), std::abs(-s * x + c * y)) < 0.014;
+                                       }}}) {
         const Eigen::Vector3d p = o + ((z - o.z()) / ray.z()) * ray;
         if (inside(p.x() - 0.6, p.y() - 0.3)) {
           s = (z - o.z()) / ray.z();
@@ -174,6 +177,36 @@ TEST(GraspPlannerTest, APadFitOnTheFloorBesideASmallFaceDoesNotCount) {
   const GraspPlan& plan = plans.plans.front();
   EXPECT_NE(plan.pad, plants::PadSize::kLarge);
   EXPECT_NEAR(plan.p_RS.z(), 0.039, 0.002);  // on the flange
+}
+
+// Touched on the shaft: the 10 mm pad fits the flange only on ~2 mm of each diagonal (its
+// circle + rim margin between the shaft and the corners), which the rings around the touch, 4 mm
+// and 45 deg apart, miss on a flange turned between their directions. The face-clearance search
+// finds one; without it no pad fits.
+TEST(GraspPlannerTest, ASmallPadFindsTheNarrowWindowOnAMotorFlange) {
+  const double yaw = M_PI / 8;
+  const auto frame = std::make_shared<const plants::CameraFrame>(StandingMotorFrame(yaw));
+  GraspPlannerConfig config;
+  config.gripper = GripperPolicy::kSuctionOnly;
+  config.floor_z = 0.0;
+  config.min_pad_holding_force = 3.0;  // a 200 g motor x 1.5: not the 6 mm pad
+  perception::GraspCandidates candidates;
+  const Eigen::Vector2d uv = PixelOf(*frame, {0.6, 0.3, 0.045});
+  candidates.suction.push_back({true, uv.x(), uv.y(), 0.9});
+  const GraspPlans plans = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  ASSERT_TRUE(plans.ok()) << plans.message;
+  const GraspPlan& plan = plans.plans.front();
+  EXPECT_EQ(plan.pad, plants::PadSize::kMedium);
+  EXPECT_NEAR(plan.p_RS.z(), 0.039, 0.001);  // on the flange
+  const Eigen::Vector2d off = plan.p_RS.head<2>() - Eigen::Vector2d(0.6, 0.3);
+  // Where the plant's seal test seals a 10 mm pad: clear of the shaft and inside the square.
+  EXPECT_GE(off.norm(), 0.0025 + 0.005);
+  const Eigen::Vector2d in_flange = Eigen::Rotation2Dd(-yaw) * off;
+  EXPECT_LE(in_flange.cwiseAbs().maxCoeff(), 0.014 - 0.005);
+  config.pad_clearance_tries = 0;
+  const GraspPlans rings = GraspPlanner(DefaultCellPlanner(), config).Plan(candidates, frame, Home());
+  EXPECT_FALSE(rings.ok()) << rings.plans.front().p_RS.transpose();
+  EXPECT_NE(rings.message.find("pad M"), std::string::npos) << rings.message;
 }
 
 TEST(GraspPlannerTest, ASmallPadInAPocketMovesTowardsItsMiddle) {
@@ -601,6 +634,10 @@ TEST(GraspPlannerTest, RejectsBadConfig) {
   config.pad_search_directions = 0;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
                                   "pad_search_directions must be >= 1");
+  config = GraspPlannerConfig{};
+  config.pad_clearance_tries = -1;
+  TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument,
+                                  "pad_clearance_tries must be >= 0");
   config = GraspPlannerConfig{};
   config.jaw_angle_step = -0.1;
   TRACEPICK_EXPECT_THROWS_MESSAGE(GraspPlanner(DefaultCellPlanner(), config), std::invalid_argument, "jaw_angle_step");

@@ -38,8 +38,9 @@ PickDiagramSetup MakePickDiagramSetup(const PickSimulationConfig& config, const 
                                       double control_period, motion::Vector6d* place_q) {
   pick::PickMotionPlannerOptions motion_options;
   motion_options.limits = motion::JointLimits::Named(joint_limits);
-  auto motion = std::make_shared<const pick::PickMotionPlanner>(
-      model, MakeCellChecker(model, cell, config.obstacle_padding), motion_options);
+  const auto motion = pick::PickMotionPlanner::WithCups(
+      model, [&](const motion::RobotModel& m) { return MakeCellChecker(m, cell, config.obstacle_padding); },
+      motion_options);
   const Eigen::Vector3d rim = cell.bin.X_RB * Eigen::Vector3d(0.0, 0.0, cell.bin.inner_size.z());
   const pick::FrameIk ready =
       motion->Solve("tcp_c", LookingDown(rim + Eigen::Vector3d(0.0, 0.0, config.sequencer.view_height)), q_seed, true);

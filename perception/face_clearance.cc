@@ -4,14 +4,37 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include <Eigen/Eigenvalues>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace tracepick::perception {
 
+namespace {
+
+// The plane n . p = offset (|n| = 1) closest in the least-squares sense to the points with keep[i].
+std::pair<Eigen::Vector3d, double> FitPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& keep) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (keep[i]) mean += points[i], ++n;
+  }
+  mean /= std::max(n, 1);
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (keep[i]) scatter += (points[i] - mean) * (points[i] - mean).transpose();
+  }
+  const Eigen::Vector3d normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+  return {normal, normal.dot(mean)};
+}
+
+}  // namespace
+
 FaceClearance::FaceClearance(const DepthImage& depth, const CameraIntrinsics& K, int u, int v, int window_radius_px,
-                             SurfaceRegionOptions options) {
+                             double plane_tolerance, SurfaceRegionOptions options) {
   if (depth.width() != K.width() || depth.height() != K.height()) {
     throw std::invalid_argument("FaceClearance: the depth image is " + std::to_string(depth.width()) + "x" +
                                 std::to_string(depth.height()) + ", the intrinsics " + std::to_string(K.width()) +
@@ -20,6 +43,10 @@ FaceClearance::FaceClearance(const DepthImage& depth, const CameraIntrinsics& K,
   if (window_radius_px < 0) {
     throw std::invalid_argument("FaceClearance: window_radius_px must be >= 0, got " + std::to_string(window_radius_px));
   }
+  if (!(plane_tolerance >= 0.0) || !std::isfinite(plane_tolerance)) {
+    throw std::invalid_argument("FaceClearance: plane_tolerance must be >= 0 and finite, got " +
+                                std::to_string(plane_tolerance));
+  }
   options.max_radius_px = window_radius_px;
   const SurfaceRegion region(depth, u, v, options);
   if (region.empty()) return;
@@ -27,11 +54,27 @@ FaceClearance::FaceClearance(const DepthImage& depth, const CameraIntrinsics& K,
   u0_ = u - window_radius_px - 1;
   v0_ = v - window_radius_px - 1;
   width_ = height_ = 2 * window_radius_px + 3;
-  cv::Mat mask(height_, width_, CV_8U, cv::Scalar(0));
+  std::vector<Eigen::Vector2i> pixels;  // (column, row) in the window
+  std::vector<Eigen::Vector3d> points;  // camera frame
   for (int r = 0; r < height_; ++r) {
     for (int c = 0; c < width_; ++c) {
-      if (region.Contains(u0_ + c, v0_ + r)) mask.at<std::uint8_t>(r, c) = 255;
+      if (!region.Contains(u0_ + c, v0_ + r)) continue;
+      pixels.emplace_back(c, r);
+      points.push_back(depth(u0_ + c, v0_ + r) * K.RayAtUnitDepth(u0_ + c, v0_ + r));
     }
+  }
+  std::vector<bool> keep(points.size(), true);
+  if (plane_tolerance > 0.0 && points.size() >= 3) {
+    // Twice: the first fit leans towards the step's far side, the refit does not.
+    for (int pass = 0; pass < 2; ++pass) {
+      const auto [normal, offset] = FitPlane(points, keep);
+      for (std::size_t i = 0; i < points.size(); ++i) keep[i] = std::abs(normal.dot(points[i]) - offset) <= plane_tolerance;
+      if (std::count(keep.begin(), keep.end(), true) < 3) break;
+    }
+  }
+  cv::Mat mask(height_, width_, CV_8U, cv::Scalar(0));
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    if (keep[i]) mask.at<std::uint8_t>(pixels[i].y(), pixels[i].x()) = 255;
   }
   cv::Mat distance_px;
   cv::distanceTransform(mask, distance_px, cv::DIST_L2, cv::DIST_MASK_PRECISE);

@@ -11,9 +11,12 @@
 namespace tracepick::perception {
 
 /// How far (m) each pixel of one face lies from that face's boundary, as the depth image shows
-/// it: the Euclidean distance transform of the face's SurfaceRegion, less half a pixel (the
-/// boundary lies between a face pixel and the first pixel off it), scaled to metres at each
-/// pixel's depth. A depth step, a hole and the window's edge all bound the face.
+/// it: the Euclidean distance transform of the face, less half a pixel (the boundary lies between
+/// a face pixel and the first pixel off it), scaled to metres at each pixel's depth. The face is
+/// the seed's SurfaceRegion less its pixels farther than plane_tolerance from the region's plane
+/// (a least-squares fit, refitted to the points within tolerance): a flood fill also crosses a
+/// step the camera smears over several pixels (a shaft on a flange), where no pad seals. A depth
+/// step, a hole and the window's edge all bound the face.
 ///
 /// A disc of radius r fits on the face where the clearance is at least r. A search that tries a
 /// few positions around a point misses small windows — a 10 mm pad on a 28 mm motor flange beside
@@ -22,10 +25,11 @@ namespace tracepick::perception {
 class FaceClearance {
  public:
   /// The face through pixel (u, v), within window_radius_px (Chebyshev) of it; an invalid seed
-  /// gives an empty face (no clearance anywhere). Throws std::invalid_argument for a depth image
-  /// whose size is not K's, a negative window radius, or bad region options (naming the field).
+  /// gives an empty face (no clearance anywhere). plane_tolerance in m (0 = no plane test).
+  /// Throws std::invalid_argument for a depth image whose size is not K's, a negative window
+  /// radius or tolerance, or bad region options (naming the field).
   FaceClearance(const DepthImage& depth, const CameraIntrinsics& K, int u, int v, int window_radius_px,
-                SurfaceRegionOptions options = {});
+                double plane_tolerance, SurfaceRegionOptions options = {});
 
   /// Whether (u, v) is on the face.
   bool Contains(int u, int v) const;

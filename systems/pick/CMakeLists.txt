@@ -6,6 +6,7 @@ target_sources(tracepick PRIVATE
   grasp_pose_solver.cc
   gripper_policy.cc
   ik_block.cc
+  mounted_pad_model.cc
   numeric_ik_block.cc
   pick_motion_planner.cc
   pick_outcome.cc

@@ -447,7 +447,7 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
           const int su = static_cast<int>(std::lround(seed.x())), sv = static_cast<int>(std::lround(seed.y()));
           if (!frame.depth.IsValid(su, sv)) continue;
           if (std::any_of(faces.begin(), faces.end(), [&](const auto& f) { return f.Contains(su, sv); })) continue;
-          faces.emplace_back(frame.depth, frame.intrinsics, su, sv, window, config_.surface_region);
+          faces.emplace_back(frame.depth, frame.intrinsics, su, sv, window, config_.rim_tolerance, config_.surface_region);
         }
         for (const perception::FaceClearance& face : faces) {
           std::vector<Eigen::Vector2d> tried;
@@ -770,7 +770,9 @@ bool GraspPlanner::FinishPlan(const motion::Vector6d& q, Yaw yaw, const plants::
 
 bool GraspPlanner::FinishPlanAtYaw(const motion::Vector6d& q, Yaw yaw, const plants::CameraFrame& frame,
                                    GraspPlan* plan, bool* solved, std::string* why) const {
-  const FrameIk pre = motion_->Solve(plan->tcp_frame(), plan->X_RT_pre, q, yaw == Yaw::kFree, yaw == Yaw::kHalfTurn);
+  // A pad plan is checked with its own cup on, a jaw plan with every cup (the one on is not known).
+  const PickMotionPlanner& motion = plan->tool == GraspTool::kSuction ? motion_->ForPad(plan->pad) : *motion_;
+  const FrameIk pre = motion.Solve(plan->tcp_frame(), plan->X_RT_pre, q, yaw == Yaw::kFree, yaw == Yaw::kHalfTurn);
   *solved = pre.ok;
   if (!pre.ok) {
     *why = "pre-grasp pose: " + pre.reason;
@@ -783,13 +785,13 @@ bool GraspPlanner::FinishPlanAtYaw(const motion::Vector6d& q, Yaw yaw, const pla
   plan->q_pre = pre.q;
   plan->q_above = pre.q;
   if (config_.descent_distance > 0.0) {
-    const FrameIk above = motion_->Solve(plan->tcp_frame(), MovedAlongZ(pre.X_RF, -config_.descent_distance), pre.q);
+    const FrameIk above = motion.Solve(plan->tcp_frame(), MovedAlongZ(pre.X_RF, -config_.descent_distance), pre.q);
     if (above.ok && (above.q - pre.q).cwiseAbs().maxCoeff() < 0.5) plan->q_above = above.q;  // same IK branch
   }
   // The end of the approach touches the part (and what it lies on): not checked for the pad; the
   // jaw's fingers go down beside the part, where the depth image showed room.
   const double unchecked = plan->tool == GraspTool::kSuction ? std::max(0.0, config_.suction_press) + 0.005 : plan->grip_depth_m;
-  const JointPath approach = motion_->PlanLine(plan->tcp_frame(), plan->X_RT_pre, plan->X_RT, pre.q, true, unchecked);
+  const JointPath approach = motion.PlanLine(plan->tcp_frame(), plan->X_RT_pre, plan->X_RT, pre.q, true, unchecked);
   if (!approach.ok) {
     *why = "approach: " + approach.reason;
     return false;

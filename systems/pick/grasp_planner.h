@@ -104,7 +104,7 @@ struct GraspPlannerConfig {
   /// (a millimetre apart) where its circle fits on a face the search disc touches, the roomiest
   /// first (perception::FaceClearance): a small face's windows are narrower than the rings' step.
   /// 0 = off.
-  int pad_clearance_tries{4};
+  int pad_clearance_tries{8};
   /// Room a small pad wants around it (m): a pad narrower than this is placed, among the
   /// positions it fits within pad_search_radius, where this circle (+ rim_margin) has the fewest
   /// points off the surface (a farther one only when it misses at least 3 of rim_samples fewer):

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "tracepick/systems/pick/mounted_pad_model.h"
+
 namespace tracepick::pick {
 
 struct PickMotionPlanner::Shared {
@@ -38,6 +40,22 @@ PickMotionPlanner::PickMotionPlanner(motion::RobotModel model, motion::Collision
 }
 
 PickMotionPlanner::~PickMotionPlanner() = default;
+
+std::shared_ptr<const PickMotionPlanner> PickMotionPlanner::WithCups(
+    const motion::RobotModel& model, const std::function<motion::CollisionChecker(const motion::RobotModel&)>& make_cell,
+    const PickMotionPlannerOptions& options) {
+  auto planner = std::make_shared<PickMotionPlanner>(model, make_cell(model), options);
+  for (const plants::PadSize pad : {plants::PadSize::kLarge, plants::PadSize::kMedium, plants::PadSize::kSmall}) {
+    const motion::RobotModel mounted = MountedPadModel(model, pad);
+    planner->cups_[static_cast<std::size_t>(pad)] = std::make_shared<const PickMotionPlanner>(mounted, make_cell(mounted), options);
+  }
+  return planner;
+}
+
+const PickMotionPlanner& PickMotionPlanner::ForPad(plants::PadSize pad) const {
+  const auto& cup = cups_.at(static_cast<std::size_t>(pad));
+  return cup ? *cup : *this;
+}
 
 Eigen::Isometry3d PickMotionPlanner::FrameInFlange(const std::string& frame) const {
   std::lock_guard<std::mutex> lock(shared_->mutex);

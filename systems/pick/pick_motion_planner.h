@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tracepick/plants/plant_ports.h"
 #include "tracepick/systems/motion/cartesian/cartesian_line.h"
 #include "tracepick/systems/motion/collision/collision_checker.h"
 #include "tracepick/systems/motion/kinematics/joint_limits.h"
@@ -58,11 +61,20 @@ class PickMotionPlanner {
   /// `checker` holds the robot of `model` and the cell's static obstacles. Throws
   /// std::invalid_argument when the model has no tool0 or the limits are not 6 joints.
   PickMotionPlanner(motion::RobotModel model, motion::CollisionChecker checker, PickMotionPlannerOptions options = {});
+  /// The planner of a gripper with interchangeable cups: checked with all of them (their
+  /// envelope) and holding one planner per cup (ForPad), each checked against the cell that
+  /// `make_cell` builds around MountedPadModel(model, pad). Throws as the constructor.
+  static std::shared_ptr<const PickMotionPlanner> WithCups(
+      const motion::RobotModel& model, const std::function<motion::CollisionChecker(const motion::RobotModel&)>& make_cell,
+      const PickMotionPlannerOptions& options = {});
   ~PickMotionPlanner();
 
   const motion::RobotModel& model() const { return model_; }
   const motion::UrKinematics& kinematics() const { return kinematics_; }
   const PickMotionPlannerOptions& options() const { return options_; }
+  /// The planner with only `pad`'s cup mounted (WithCups), else this one: what a suction plan,
+  /// and every move while its cup is on, is checked with.
+  const PickMotionPlanner& ForPad(plants::PadSize pad) const;
   /// The fixed pose of `frame` in the flange tool0 (cached per frame name).
   Eigen::Isometry3d FrameInFlange(const std::string& frame) const;
   /// Forward kinematics of `frame` in R.
@@ -95,6 +107,7 @@ class PickMotionPlanner {
   motion::UrKinematics kinematics_;
   PickMotionPlannerOptions options_;
   std::unique_ptr<Shared> shared_;
+  std::array<std::shared_ptr<const PickMotionPlanner>, 3> cups_;  // by PadSize; empty: none
 };
 
 }  // namespace tracepick::pick

@@ -219,6 +219,10 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
     if (path.ok) request_motion(path.waypoints, false, config_.move_speed);
   };
   auto plan = [&]() -> const GraspPlan& { return out.plans->plans[static_cast<size_t>(s->attempt)]; };
+  // While a plan's pad is on, moves are checked with that cup (the grasp planner checked it so).
+  auto plan_motion = [&]() -> const PickMotionPlanner& {
+    return plan().tool == GraspTool::kSuction ? motion_->ForPad(plan().pad) : *motion_;
+  };
   auto held = [&]() {
     return plan().tool == GraspTool::kSuction ? gripper.sealed : gripper.object_detected;
   };
@@ -252,7 +256,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
   auto rise_over_rim = [&]() -> FrameIk {
     Eigen::Isometry3d X_up = motion_->CalcFramePose(plan().tcp_frame(), q);
     X_up.translation().z() = std::max(X_up.translation().z() + config_.lift_height, config_.min_lift_z);
-    return motion_->Solve(plan().tcp_frame(), X_up, q);
+    return plan_motion().Solve(plan().tcp_frame(), X_up, q);
   };
   // Try plan i: gripper set for it, joint path to its pre-grasp pose.
   auto start_attempt = [&](int i) -> bool {
@@ -271,7 +275,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         s->gripper.force_n = config_.jaw_force_n;
       }
       // Down onto the pre-grasp pose from above it (GraspPlan::q_above), not sideways.
-      JointPath path = motion_->PlanJoint(q, plan().q_above, s->request.sequence + 1);
+      JointPath path = plan_motion().PlanJoint(q, plan().q_above, s->request.sequence + 1);
       if (path.ok && plan().q_above != plan().q_pre) path.waypoints.push_back(plan().q_pre);
       if (path.ok) {
         request_motion(path.waypoints, false, config_.move_speed);
@@ -499,7 +503,7 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
           // Its start touches the part's support (the bin floor), unchecked; the rest must be free.
           for (const Eigen::Isometry3d* X_b : {&X_top, &X_up}) {
             const JointPath line =
-                motion_->PlanLine(plan().tcp_frame(), X_end, *X_b, q_rest, true, 0.0, kLiftUncheckedStart);
+                plan_motion().PlanLine(plan().tcp_frame(), X_end, *X_b, q_rest, true, 0.0, kLiftUncheckedStart);
             if (!line.ok) continue;
             out_path = line.waypoints;
             clear = X_b == &X_top;
@@ -565,12 +569,12 @@ void PickSequencer::Step(const systems::Context& context, State* s) const {
         }
       }
       if (lifting) {
-        const FrameIk place = motion_->Solve(plan().tcp_frame(), LookingDown(config_.place_point_R), q, true);
+        const FrameIk place = plan_motion().Solve(plan().tcp_frame(), LookingDown(config_.place_point_R), q, true);
         if (!place.ok) {
           finish(false, PickCause::kPlaceUnreachable, "place pose: " + place.reason);
           return;
         }
-        const JointPath path = motion_->PlanJoint(q, place.q, s->request.sequence + 1);
+        const JointPath path = plan_motion().PlanJoint(q, place.q, s->request.sequence + 1);
         if (!path.ok) {
           finish(false, PickCause::kPlaceUnreachable, "path to the place pose: " + path.reason);
           return;

@@ -9,6 +9,8 @@
 namespace tracepick::perception {
 namespace {
 
+constexpr double kTolerance = 0.0015;  // m, the planner's rim tolerance
+
 // fx = 500 px at 0.5 m: a pixel is 1 mm everywhere on the 0.5 m plane.
 CameraIntrinsics Intrinsics() { return CameraIntrinsics(80, 60, 500.0, 500.0, 39.5, 29.5); }
 
@@ -22,7 +24,7 @@ DepthImage Plate() {
 }
 
 TEST(FaceClearanceTest, IsTheDistanceToTheFacesEdgeInMetres) {
-  const FaceClearance face(Plate(), Intrinsics(), 30, 30, 25);
+  const FaceClearance face(Plate(), Intrinsics(), 30, 30, 25, kTolerance);
   ASSERT_FALSE(face.empty());
   EXPECT_EQ(face.size(), 21 * 21);
   // The middle pixel is 11 pixels from the first floor pixel, so 10.5 from the edge between.
@@ -43,7 +45,7 @@ TEST(FaceClearanceTest, FindsTheNarrowWindowsBesideARaisedBoss) {
   for (int v = 28; v <= 32; ++v) {
     for (int u = 28; u <= 32; ++u) depth.set(u, v, 0.489f);
   }
-  const FaceClearance face(depth, Intrinsics(), 22, 22, 25);
+  const FaceClearance face(depth, Intrinsics(), 22, 22, 25, kTolerance);
   EXPECT_EQ(face.size(), 21 * 21 - 25);
   EXPECT_FALSE(face.Contains(30, 30));
   const double mm = 0.495 / 500.0;
@@ -67,27 +69,50 @@ TEST(FaceClearanceTest, FindsTheNarrowWindowsBesideARaisedBoss) {
   EXPECT_TRUE(face.CentresFor(face.max() + 1e-4, Eigen::Vector2d(30, 30), 50.0).empty());
 }
 
+TEST(FaceClearanceTest, AStepTheCameraSmearsIsOffTheFace) {
+  // A boss 5.5 mm up, seen through a ring of pixels halfway up (2.8 and 2.7 mm steps: within the
+  // flood fill's 3 mm): the region runs up onto the boss, the plane test takes it off.
+  DepthImage depth = Plate();
+  for (int v = 27; v <= 33; ++v) {
+    for (int u = 27; u <= 33; ++u) depth.set(u, v, 0.4922f);
+  }
+  for (int v = 28; v <= 32; ++v) {
+    for (int u = 28; u <= 32; ++u) depth.set(u, v, 0.4895f);
+  }
+  const FaceClearance smeared(depth, Intrinsics(), 22, 22, 25, 0.0);
+  EXPECT_TRUE(smeared.Contains(30, 30));
+  const FaceClearance face(depth, Intrinsics(), 22, 22, 25, kTolerance);
+  EXPECT_FALSE(face.Contains(30, 30));
+  EXPECT_FALSE(face.Contains(27, 27));
+  EXPECT_TRUE(face.Contains(26, 26));
+  EXPECT_EQ(face.size(), 21 * 21 - 49);
+  EXPECT_LT(face.max(), smeared.max());
+}
+
 TEST(FaceClearanceTest, TheWindowAndHolesBoundTheFace) {
   // The floor is wide, but the window of 5 px round the seed ends it: 5.5 px of room at the seed.
   const DepthImage depth = Plate();
-  const FaceClearance floor(depth, Intrinsics(), 8, 8, 5);
+  const FaceClearance floor(depth, Intrinsics(), 8, 8, 5, kTolerance);
   EXPECT_NEAR(floor.At(8, 8), 5.5 * 0.5 / 500.0, 1e-6);
   // A hole in the plate (the sensor's dropout) is off the face like an edge.
   DepthImage holed = depth;
   holed.set(30, 30, 0.0f);
-  const FaceClearance face(holed, Intrinsics(), 22, 22, 25);
+  const FaceClearance face(holed, Intrinsics(), 22, 22, 25, kTolerance);
   EXPECT_NEAR(face.At(31, 30), 0.5 * 0.495 / 500.0, 1e-6);
   // An invalid seed gives an empty face.
-  const FaceClearance none(holed, Intrinsics(), 30, 30, 25);
+  const FaceClearance none(holed, Intrinsics(), 30, 30, 25, kTolerance);
   EXPECT_TRUE(none.empty());
   EXPECT_EQ(none.At(30, 30), 0.0);
   EXPECT_TRUE(none.CentresFor(0.0, Eigen::Vector2d(30, 30), 10.0).empty());
 }
 
 TEST(FaceClearanceTest, RejectsAMismatchedImageAndANegativeWindow) {
-  TRACEPICK_EXPECT_THROWS_MESSAGE(FaceClearance(DepthImage(40, 30, 0.5f), Intrinsics(), 5, 5, 5), std::invalid_argument,
+  TRACEPICK_EXPECT_THROWS_MESSAGE(FaceClearance(DepthImage(40, 30, 0.5f), Intrinsics(), 5, 5, 5, kTolerance), std::invalid_argument,
                      "the depth image is 40x30, the intrinsics 80x60");
-  TRACEPICK_EXPECT_THROWS_MESSAGE(FaceClearance(Plate(), Intrinsics(), 5, 5, -1), std::invalid_argument, "window_radius_px");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(FaceClearance(Plate(), Intrinsics(), 5, 5, -1, kTolerance), std::invalid_argument,
+                                  "window_radius_px");
+  TRACEPICK_EXPECT_THROWS_MESSAGE(FaceClearance(Plate(), Intrinsics(), 5, 5, 5, -0.001), std::invalid_argument,
+                                  "plane_tolerance");
 }
 
 }  // namespace

@@ -53,6 +53,42 @@ std::optional<Eigen::Vector3d> SeenOnRay(const Eigen::Vector3d& p_R, const plant
   return perception::PixelToRobotPoint(pixel.uv.x(), pixel.uv.y(), d, frame.X_RC, frame.intrinsics);
 }
 
+// Where a pad of radius r (m) may go when it fits neither at the candidate nor on the rings around
+// it: on each face under the candidate and the ring points (each face once), the
+// pad_clearance_tries roomiest pixels with room for the pad's own circle within the search disc,
+// a millimetre apart (neighbouring pixels would fail alike). They get the full check (plane,
+// flatness, rim + margin) as any other position: room for the rim margin too would be stricter
+// than that check, which lets a couple of rim points miss, and a 10 mm pad on a motor flange
+// would never qualify.
+std::vector<Eigen::Vector2d> RoomiestPadCentres(const plants::CameraFrame& frame, const Eigen::Vector2d& candidate,
+                                                const std::vector<Eigen::Vector2d>& rings, double r, double px_per_m,
+                                                const GraspPlannerConfig& config) {
+  // Each seed's face in a window that covers the whole search disc around the candidate.
+  const int window = static_cast<int>(std::ceil((2.0 * config.pad_search_radius + r) * px_per_m));
+  std::vector<Eigen::Vector2d> seeds{candidate};
+  seeds.insert(seeds.end(), rings.begin(), rings.end());
+  std::vector<perception::FaceClearance> faces;
+  for (const Eigen::Vector2d& seed : seeds) {
+    const int su = static_cast<int>(std::lround(seed.x())), sv = static_cast<int>(std::lround(seed.y()));
+    if (!frame.depth.IsValid(su, sv)) continue;
+    if (std::any_of(faces.begin(), faces.end(), [&](const auto& f) { return f.Contains(su, sv); })) continue;
+    faces.emplace_back(frame.depth, frame.intrinsics, su, sv, window, config.rim_tolerance, config.surface_region);
+  }
+  std::vector<Eigen::Vector2d> centres;
+  for (const perception::FaceClearance& face : faces) {
+    std::vector<Eigen::Vector2d> tried;
+    for (const Eigen::Vector2i& pixel : face.CentresFor(r, candidate, config.pad_search_radius * px_per_m)) {
+      if (static_cast<int>(tried.size()) >= config.pad_clearance_tries) break;
+      const Eigen::Vector2d p = pixel.cast<double>();
+      const auto near = [&](const Eigen::Vector2d& t) { return (t - p).norm() < 1e-3 * px_per_m; };
+      if (std::any_of(tried.begin(), tried.end(), near)) continue;
+      tried.push_back(p);
+    }
+    centres.insert(centres.end(), tried.begin(), tried.end());
+  }
+  return centres;
+}
+
 }  // namespace
 
 std::string GraspPlan::GripperName() const {
@@ -427,39 +463,14 @@ std::optional<GraspPlanner::PadFit> GraspPlanner::FitPad(const perception::Sucti
         return best_misses == 0;
       };
       bool done = false;
-      if (!by_clearance) done = consider(c.u, c.v);
       if (!by_clearance) {
+        done = consider(c.u, c.v);
         for (std::size_t i = 0; i < rings.size() && !done; ++i) done = consider(rings[i].x(), rings[i].y());
       }
       if (by_clearance) {
-        // No pad on the rings: where does the pad's circle fit at all? The faces under the
-        // candidate and the ring points, each once, give the pixels with room for the pad's own
-        // circle; the roomiest few get the full check (plane, flatness, rim + margin) as any other
-        // position. Room for the rim margin too would be stricter than that check, which lets a
-        // couple of rim points miss: a 10 mm pad on a motor flange would never qualify.
-        const double need = r;
-        // Each seed's face in a window that covers the whole search disc around the candidate.
-        const int window = static_cast<int>(std::ceil((2.0 * config_.pad_search_radius + need) * px_per_m));
-        std::vector<Eigen::Vector2d> seeds{{c.u, c.v}};
-        seeds.insert(seeds.end(), rings.begin(), rings.end());
-        std::vector<perception::FaceClearance> faces;
-        for (const Eigen::Vector2d& seed : seeds) {
-          const int su = static_cast<int>(std::lround(seed.x())), sv = static_cast<int>(std::lround(seed.y()));
-          if (!frame.depth.IsValid(su, sv)) continue;
-          if (std::any_of(faces.begin(), faces.end(), [&](const auto& f) { return f.Contains(su, sv); })) continue;
-          faces.emplace_back(frame.depth, frame.intrinsics, su, sv, window, config_.rim_tolerance, config_.surface_region);
-        }
-        for (const perception::FaceClearance& face : faces) {
-          std::vector<Eigen::Vector2d> tried;
-          for (const Eigen::Vector2i& centre : face.CentresFor(need, Eigen::Vector2d(c.u, c.v), config_.pad_search_radius * px_per_m)) {
-            if (done || static_cast<int>(tried.size()) >= config_.pad_clearance_tries) break;
-            const Eigen::Vector2d p = centre.cast<double>();
-            // Positions a millimetre apart: neighbouring pixels would fail alike.
-            const auto near = [&](const Eigen::Vector2d& t) { return (t - p).norm() < 1e-3 * px_per_m; };
-            if (std::any_of(tried.begin(), tried.end(), near)) continue;
-            tried.push_back(p);
-            done = consider(p.x(), p.y());
-          }
+        for (const Eigen::Vector2d& p : RoomiestPadCentres(frame, {c.u, c.v}, rings, r, px_per_m, config_)) {
+          if (done) break;
+          done = consider(p.x(), p.y());
         }
       }
       if (best) return best;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "pick_cell_fixture.h"
 #include "tracepick/common/frames.h"
 #include "tracepick/systems/motion/kinematics/models_directory.h"
 
@@ -12,20 +13,10 @@ namespace {
 
 motion::RobotModel Ur10() { return motion::RobotModel::FromUrdfFile(motion::FindModelFile("ur10/ur10.urdf")); }
 
-// The default cell's table and bin (inner 0.6 x 0.4 x 0.2 m at (0.75, 0), 1 cm walls).
-motion::CollisionChecker Cell(const motion::RobotModel& model) {
-  motion::CollisionChecker checker(model);
-  checker.AddEnvironmentObject("table", motion::Geometry::Box(2.0, 2.0, 0.05),
-                               Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.0, -0.025)));
-  checker.AllowCollision("base_link", "table");
-  checker.AddBin("bin", Eigen::Isometry3d(Eigen::Translation3d(0.75, 0.0, 0.01)), Eigen::Vector3d(0.6, 0.4, 0.2), 0.01);
-  return checker;
-}
-
 // The pad on a part 13 mm from the bin's +y wall, leaning 15 deg so the gripper body clears the
 // wall: the 10 mm cup (its fitting 6.5 mm in radius) is free of the wall, the 30 mm one is not.
 TEST(PickMotionPlannerTest, EachCupIsCheckedWithItsOwnShape) {
-  const auto planner = PickMotionPlanner::WithCups(Ur10(), Cell);
+  const auto planner = PickMotionPlanner::WithCups(Ur10(), testing::DefaultCell);
   Eigen::Isometry3d X_RS = LookingDown(Eigen::Vector3d(0.75, 0.2 - 0.013, 0.05));
   X_RS.linear() = Eigen::AngleAxisd(15.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix() * X_RS.linear();
   motion::Vector6d seed;
@@ -39,7 +30,7 @@ TEST(PickMotionPlannerTest, EachCupIsCheckedWithItsOwnShape) {
   EXPECT_FALSE(envelope.ok);
   EXPECT_NE(envelope.reason.find("collides"), std::string::npos) << envelope.reason;
   // A planner built with one checker has no cups of its own: ForPad is itself.
-  const PickMotionPlanner single(Ur10(), Cell(Ur10()));
+  const PickMotionPlanner single(Ur10(), testing::DefaultCell(Ur10()));
   EXPECT_EQ(&single.ForPad(plants::PadSize::kMedium), &single);
 }
 
